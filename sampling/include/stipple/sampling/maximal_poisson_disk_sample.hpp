@@ -1,0 +1,39 @@
+#pragma once
+// Variable-radius maximal Poisson-disk sampling (MPS) with the smaller-disk criterion, by the
+// flat-quadtree method of Ebeida et al. 2012: a background grid whose cells hold at most one
+// sample, dart throwing into active cells, then repeated splitting of the active squares into
+// four, dropping the children that one disk already covers, until no square is left.
+
+#include <cstdint>
+#include <vector>
+
+#include "stipple/sampling/sizing_field.hpp"
+#include "stipple/sampling/types.hpp"
+
+namespace stipple {
+
+struct MpsOptions {
+  std::uint64_t seed = 1;
+  /// Darts thrown per active square in each pass (a speed knob; the output stays maximal).
+  double darts_per_square = 0.6;
+  /// Refuse (InvalidArgument) when the estimated point count exceeds this; 0 means no limit.
+  double max_points = 0;
+  ProgressCallback progress;
+};
+
+/// Guarantees, each with its own test in tests/sampling/mps_test.cpp:
+///  - conflict-free: |x_i - x_j| >= min(r_i, r_j) for every pair i != j;
+///  - maximal: every point of the closed domain lies strictly inside some disk,
+///    |p - x_i| < r_i (checked exactly with `uncovered_power_vertices`);
+///  - inside: every sample lies in the closed domain;
+///  - radii: r_i == field.radius(x_i, y_i), hence within field.global_range();
+///  - reproducible: the output depends only on the field, the seed and darts_per_square.
+/// Throws InvalidArgument when the estimated count (`estimate_sample_count`) exceeds
+/// options.max_points.
+std::vector<Sample> maximal_poisson_disk_sample(const SizingField& field,
+                                                const MpsOptions& options = {});
+
+/// About how many points an MPS of the field has (0.7 times the integral of 1/r^2).
+double estimate_sample_count(const SizingField& field);
+
+}  // namespace stipple

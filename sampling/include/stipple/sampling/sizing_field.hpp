@@ -1,0 +1,89 @@
+#pragma once
+// The sizing field r(x): the disk radius wanted at each point of the domain.
+
+#include <cstdint>
+#include <vector>
+
+#include "stipple/sampling/types.hpp"
+
+namespace stipple {
+
+struct RadiusRange {
+  double min = 0;
+  double max = 0;
+};
+
+/// r(x) over a domain. Guarantees of every implementation:
+///  - radius(x, y) is finite and > 0 at every point of the closed domain;
+///  - radius_range(box) is the exact minimum and maximum of r over box ∩ domain (the sampler
+///    discards squares with it, so a loose bound costs speed and a wrong one costs maximality);
+///  - global_range() == radius_range(whole domain).
+class SizingField {
+ public:
+  virtual ~SizingField() = default;
+  virtual Domain domain() const = 0;
+  virtual double radius(double x, double y) const = 0;
+  /// Precondition: box intersects the closed domain.
+  virtual RadiusRange radius_range(const Box& box) const = 0;
+  virtual RadiusRange global_range() const = 0;
+  /// The integral of 1 / r^2 over the domain: a sample has about 0.7 times this many points.
+  virtual double inverse_square_integral() const = 0;
+};
+
+/// The same r everywhere.
+class ConstantSizing final : public SizingField {
+ public:
+  /// Throws InvalidArgument unless the domain sides and r are finite and > 0.
+  ConstantSizing(Domain domain, double r);
+  Domain domain() const override { return domain_; }
+  double radius(double, double) const override { return r_; }
+  RadiusRange radius_range(const Box&) const override { return {r_, r_}; }
+  RadiusRange global_range() const override { return {r_, r_}; }
+  double inverse_square_integral() const override { return domain_.area() / (r_ * r_); }
+
+ private:
+  Domain domain_;
+  double r_;
+};
+
+/// Radii constant per cell of a `columns` x `rows` grid of cells of `cell_width` x
+/// `cell_height` (as the paper's per-pixel sizing). The domain is the union of the cells.
+/// Cell (i, j) holds the points with i*cw <= x < (i+1)*cw and j*ch <= y < (j+1)*ch; the last
+/// column and row also hold the domain's right and bottom border. Range queries are exact, from
+/// a min/max pyramid (r has no Lipschitz bound at cell borders, so none is assumed).
+class GridSizing final : public SizingField {
+ public:
+  /// `radii` is row-major, columns * rows values. Throws InvalidArgument on a size mismatch,
+  /// non-positive or non-finite sizes, or a radius that is not finite and > 0.
+  GridSizing(int columns, int rows, double cell_width, double cell_height,
+             std::vector<float> radii);
+
+  Domain domain() const override { return {columns_ * cell_width_, rows_ * cell_height_}; }
+  double radius(double x, double y) const override;
+  RadiusRange radius_range(const Box& box) const override;
+  RadiusRange global_range() const override;
+  double inverse_square_integral() const override { return inverse_square_integral_; }
+
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+  double cell_width() const { return cell_width_; }
+  double cell_height() const { return cell_height_; }
+  float cell_radius(int i, int j) const { return min_levels_[0][std::size_t(j) * columns_ + i]; }
+
+ private:
+  struct Level {
+    int columns, rows;
+  };
+  void range_recursive(int level, int i, int j, int i0, int i1, int j0, int j1,
+                       RadiusRange& out) const;
+  int column_of(double x) const;
+  int row_of(double y) const;
+
+  int columns_, rows_;
+  double cell_width_, cell_height_;
+  std::vector<Level> levels_;
+  std::vector<std::vector<float>> min_levels_, max_levels_;  // [0] is the grid itself
+  double inverse_square_integral_ = 0;
+};
+
+}  // namespace stipple

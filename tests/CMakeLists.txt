@@ -1,0 +1,33 @@
+# Every tests/<module>/<name>_test.cpp is one GoogleTest executable, registered with CTest.
+# Folders may add more (fixtures, end-to-end scripts) in their own CMakeLists.txt.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(STIPPLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared folder")
+set(STIPPLE_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# stipple_add_gtest(<cpp file> [LIBS <targets...>])
+function(stipple_add_gtest source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(target ${folder}_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main stipple_warnings
+                                          ${ARG_LIBS})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${target} PRIVATE
+    STIPPLE_SHARED_DIR="${STIPPLE_SHARED_DIR}"
+    STIPPLE_TEST_DATA_DIR="${STIPPLE_TEST_DATA_DIR}"
+    STIPPLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    STIPPLE_BINARY="$<TARGET_FILE:stipple>")
+  add_dependencies(${target} stipple)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+file(GLOB test_folders CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(folder ${test_folders})
+  if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
