@@ -1,0 +1,199 @@
+#include "stipple/sizing/gray_image.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <system_error>
+
+#include "stipple/sampling/types.hpp"
+
+namespace stipple::sizing {
+
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+double srgb_to_linear(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double linear_to_srgb(double l) {
+  l = std::clamp(l, 0.0, 1.0);
+  return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+}
+
+void apply_exif_orientation(int orientation, int& width, int& height,
+                            std::vector<float>& values) {
+  if (orientation <= 1 || orientation > 8) return;
+  const int w = width, h = height;
+  const bool swap = orientation >= 5;
+  const int ow = swap ? h : w, oh = swap ? w : h;
+  std::vector<float> out(values.size());
+  for (int y = 0; y < oh; ++y) {
+    for (int x = 0; x < ow; ++x) {
+      // (sx, sy): the stored pixel shown at display position (x, y).
+      int sx = x, sy = y;
+      switch (orientation) {
+        case 2: sx = w - 1 - x; break;
+        case 3: sx = w - 1 - x; sy = h - 1 - y; break;
+        case 4: sy = h - 1 - y; break;
+        case 5: sx = y; sy = x; break;
+        case 6: sx = y; sy = h - 1 - x; break;
+        case 7: sx = w - 1 - y; sy = h - 1 - x; break;
+        case 8: sx = w - 1 - y; sy = x; break;
+      }
+      out[std::size_t(y) * ow + x] = values[std::size_t(sy) * w + sx];
+    }
+  }
+  values.swap(out);
+  width = ow;
+  height = oh;
+}
+
+namespace {
+
+void check_tone(const ToneOptions& t) {
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!finite(t.black_point) || !finite(t.white_point) || t.black_point < 0 ||
+      t.white_point > 1 || t.white_point <= t.black_point) {
+    throw InvalidArgument("levels need 0 <= black point < white point <= 1");
+  }
+  if (!finite(t.gamma) || t.gamma <= 0) throw InvalidArgument("gamma must be > 0");
+  for (double c : t.paper) {
+    if (!finite(c) || c < 0 || c > 1) throw InvalidArgument("paper color must be in [0, 1]");
+  }
+}
+
+bool declares_linear(const OIIO::ImageSpec& spec, const std::string& format) {
+  std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+  std::transform(cs.begin(), cs.end(), cs.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (cs.find("linear") != std::string::npos || cs == "scene_linear") return true;
+  if (cs.empty()) return format == "openexr" || format == "hdr";
+  return false;
+}
+
+float clean(float v) {
+  if (std::isnan(v)) return 0.0f;
+  return std::clamp(v, 0.0f, 1.0f);  // +inf -> 1, -inf -> 0
+}
+
+}  // namespace
+
+GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
+                          const ImageLimits& limits) {
+  check_tone(tone);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ImageError(path, "no such file");
+  if (fs::is_directory(path, ec)) throw ImageError(path, "is a folder, not an image");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw ImageError(path, "cannot read: " + ec.message());
+  if (size == 0) throw ImageError(path, "empty file");
+
+  // Straight alpha where the format has it, so that compositing happens in linear light here
+  // rather than in OpenImageIO's encoded values.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  if (!in) {
+    std::string why = OIIO::geterror();
+    if (why.empty() || why.find('\n') != std::string::npos) why = "not an image OpenImageIO reads";
+    // OpenImageIO repeats the file name; keep the message one line and ours.
+    const auto pos = why.find(path.string() + ": ");
+    if (pos == 0) why = why.substr(path.string().size() + 2);
+    if (why.find("not a") == std::string::npos && why.find("format") != std::string::npos)
+      why = "not an image OpenImageIO reads (" + why + ")";
+    throw ImageError(path, why.substr(0, why.find('\n')));
+  }
+  const OIIO::ImageSpec spec = in->spec();
+  const std::string format = in->format_name();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw ImageError(path, "image has no pixels");
+  if (spec.depth > 1) throw ImageError(path, "volume images are not supported");
+  if (spec.width > limits.max_side || spec.height > limits.max_side ||
+      std::uint64_t(spec.width) * std::uint64_t(spec.height) > limits.max_pixels) {
+    throw ImageError(path, "image of " + std::to_string(spec.width) + " x " +
+                               std::to_string(spec.height) + " pixels exceeds the limit of " +
+                               std::to_string(limits.max_pixels / 1'000'000) + " megapixels");
+  }
+  if (spec.nchannels > 64) throw ImageError(path, "too many channels");
+
+  const int nc = spec.nchannels;
+  int alpha = spec.alpha_channel;
+  if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;  // gray+alpha, RGBA without a name
+  const bool straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0 ||
+                              format == "png" || format == "webp" || format == "bmp" ||
+                              format == "targa" || format == "gif";
+  const bool linear = declares_linear(spec, format);
+  const int color_channels = (nc >= 3 && alpha != 1 && alpha != 2) ? 3 : 1;
+  auto to_linear = [&](float v) { return linear ? double(clean(v)) : srgb_to_linear(clean(v)); };
+  const double paper_y = 0.2126 * srgb_to_linear(tone.paper[0]) +
+                         0.7152 * srgb_to_linear(tone.paper[1]) +
+                         0.0722 * srgb_to_linear(tone.paper[2]);
+
+  const int w = spec.width, h = spec.height;
+  std::vector<float> gray(std::size_t(w) * h);
+  auto convert_rows = [&](const std::vector<float>& buf, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* row = buf.data() + std::size_t(y - y0) * w * nc;
+      for (int x = 0; x < w; ++x) {
+        const float* p = row + std::size_t(x) * nc;
+        double y_lin;
+        if (color_channels == 3) {
+          y_lin = 0.2126 * to_linear(p[0]) + 0.7152 * to_linear(p[1]) + 0.0722 * to_linear(p[2]);
+        } else {
+          y_lin = to_linear(p[0]);
+        }
+        if (alpha >= 0) {
+          const double a = clean(p[alpha]);
+          y_lin = straight_alpha ? y_lin * a + paper_y * (1 - a)
+                                 : std::min(1.0, y_lin + paper_y * (1 - a));
+        }
+        gray[std::size_t(y) * w + x] = float(y_lin);
+      }
+    }
+  };
+  auto fail = [&](const std::string& what) {
+    std::string why = in->geterror();
+    why = why.substr(0, why.find('\n'));
+    throw ImageError(path, what + (why.empty() ? "" : " (" + why + ")"));
+  };
+  if (spec.tile_width > 0) {
+    std::vector<float> buf(std::size_t(w) * h * nc);
+    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
+      fail("truncated or corrupt image data");
+    convert_rows(buf, 0, h);
+  } else {
+    // Strips of rows keep the float copy of a large photo small.
+    const int strip = std::max(1, std::min(h, int(4'000'000 / (std::size_t(w) * nc) + 1)));
+    std::vector<float> buf(std::size_t(w) * strip * nc);
+    for (int y0 = 0; y0 < h; y0 += strip) {
+      const int y1 = std::min(h, y0 + strip);
+      if (!in->read_scanlines(0, 0, y0, y1, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
+        fail("truncated or corrupt image data");
+      convert_rows(buf, y0, y1);
+    }
+  }
+  if (in->has_error()) fail("corrupt image data");
+  in->close();
+
+  const double span = tone.white_point - tone.black_point;
+  const double inv_gamma = 1.0 / tone.gamma;
+  for (float& v : gray) {
+    double g = std::clamp((v - tone.black_point) / span, 0.0, 1.0);
+    if (tone.gamma != 1.0) g = std::pow(g, inv_gamma);
+    if (tone.invert) g = 1.0 - g;
+    v = float(g);
+  }
+
+  GrayImage image;
+  image.width = w;
+  image.height = h;
+  image.values = std::move(gray);
+  apply_exif_orientation(spec.get_int_attribute("Orientation", 1), image.width, image.height,
+                         image.values);
+  return image;
+}
+
+}  // namespace stipple::sizing

@@ -1,0 +1,71 @@
+#include "stipple/sizing/stippling_sizing.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "stipple/sampling/types.hpp"
+
+namespace stipple::sizing {
+
+double sampling_cell_side(double rmin) { return std::max(1.0, rmin / std::numbers::sqrt2); }
+
+stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast) {
+  if (image.empty() || image.values.size() != std::size_t(image.width) * image.height)
+    throw InvalidArgument("sizing field: empty image");
+  if (!std::isfinite(rmin) || rmin <= 0) throw InvalidArgument("rmin must be finite and > 0");
+  if (!std::isfinite(contrast) || contrast < 0)
+    throw InvalidArgument("contrast must be finite and >= 0");
+
+  const double side = sampling_cell_side(rmin);
+  const int columns = std::max(1, int(std::ceil(image.width / side - 1e-9)));
+  const int rows = std::max(1, int(std::ceil(image.height / side - 1e-9)));
+  std::vector<float> g;
+  if (columns == image.width && rows == image.height) {
+    g = image.values;
+  } else {
+    const cv::Mat src(image.height, image.width, CV_32F, const_cast<float*>(image.values.data()));
+    cv::Mat dst;
+    cv::resize(src, dst, cv::Size(columns, rows), 0, 0, cv::INTER_AREA);
+    g.assign(dst.begin<float>(), dst.end<float>());
+  }
+  for (float& v : g) {
+    const double gv = std::clamp(double(v), 0.0, 1.0);
+    v = float(rmin * (1.0 + contrast * gv * gv));
+  }
+  return stipple::GridSizing(columns, rows, double(image.width) / columns,
+                             double(image.height) / rows, std::move(g));
+}
+
+double coverage_matched_gray(double g, double contrast, double rho, double dot_scale) {
+  if (!(contrast > 0) || !(rho > 0) || !(dot_scale > 0) || !std::isfinite(contrast))
+    throw InvalidArgument("coverage matching needs contrast, rho and dot scale > 0");
+  const double k = rho * std::numbers::pi * dot_scale * dot_scale;
+  const double darkness = 1.0 - std::clamp(g, 0.0, 1.0);
+  if (darkness >= k) return 0.0;  // as dark as the dots get
+  if (darkness <= 0) return 1.0;
+  // K / (1 + A g'^2)^2 = darkness  <=>  g'^2 = (sqrt(K / darkness) - 1) / A
+  const double g2 = (std::sqrt(k / darkness) - 1.0) / contrast;
+  return std::clamp(std::sqrt(std::max(0.0, g2)), 0.0, 1.0);
+}
+
+GrayImage coverage_matched(const GrayImage& image, double contrast, double rho,
+                           double dot_scale) {
+  GrayImage out = image;
+  // A lookup table: photos have millions of pixels and the curve is smooth.
+  constexpr int n = 4096;
+  std::vector<float> table(n + 1);
+  for (int i = 0; i <= n; ++i)
+    table[i] = float(coverage_matched_gray(double(i) / n, contrast, rho, dot_scale));
+  for (float& v : out.values) {
+    const double t = std::clamp(double(v), 0.0, 1.0) * n;
+    const int i = std::min(n - 1, int(t));
+    const double f = t - i;
+    v = float(table[i] * (1 - f) + table[i + 1] * f);
+  }
+  return out;
+}
+
+}  // namespace stipple::sizing
