@@ -6,9 +6,10 @@ include(GoogleTest)
 set(STIPPLE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared folder")
 set(STIPPLE_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# stipple_add_gtest(<cpp file> [LIBS <targets...>])
+# stipple_add_gtest(<cpp file> [E2E] [LIBS <targets...>])
+# E2E: the test runs the real `stipple` binary (STIPPLE_BINARY), so it is built first.
 function(stipple_add_gtest source)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "E2E" "" "LIBS" ${ARGN})
   get_filename_component(name ${source} NAME_WE)
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(target ${folder}_${name})
@@ -21,7 +22,9 @@ function(stipple_add_gtest source)
     STIPPLE_TEST_DATA_DIR="${STIPPLE_TEST_DATA_DIR}"
     STIPPLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     STIPPLE_BINARY="$<TARGET_FILE:stipple>")
-  add_dependencies(${target} stipple)
+  if(ARG_E2E)
+    add_dependencies(${target} stipple)
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 

@@ -1,0 +1,29 @@
+#pragma once
+// The shared `--sizing IMAGE [--rmin R] [--contrast A]` options of the commands that sample
+// or sift over a photo's stippling field, r = rmin (1 + A g^2) (paper section 6.1).
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "stipple/sampling/sizing_field.hpp"
+
+namespace stipple::app {
+
+struct SizingArgs {
+  std::string image;                  // empty: no --sizing given
+  double rmin = std::sqrt(2.0);       // pixels: one pixel's diagonal
+  double contrast = 9;                // A
+};
+
+void add_sizing_options(CLI::App& command, SizingArgs& args);
+
+/// Loads the image and builds its field; the domain is the (oriented) image in pixels.
+/// Throws CommandError: exit_usage for bad rmin / contrast, exit_input for a bad image.
+std::unique_ptr<SizingField> load_sizing_field(const SizingArgs& args);
+
+/// Throws CommandError(exit_usage) unless v is finite and > 0 (or >= 0 when allow_zero).
+void require_positive(const std::string& option, double v, bool allow_zero = false);
+
+}  // namespace stipple::app

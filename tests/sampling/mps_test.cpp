@@ -1,0 +1,146 @@
+// One test per guarantee of maximal_poisson_disk_sample.hpp, over many seeds and fields.
+
+#include "stipple/sampling/maximal_poisson_disk_sample.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sampling_fixtures.hpp"
+#include "stipple/sampling/checks.hpp"
+
+namespace stipple {
+namespace {
+
+using test::FieldCase;
+
+constexpr int kSeeds = 50;
+
+std::vector<FieldCase> all_cases() {
+  auto cases = test::constant_cases();
+  for (auto& c : test::variable_cases()) cases.push_back(c);
+  return cases;
+}
+
+class MpsProperty : public ::testing::TestWithParam<FieldCase> {};
+
+TEST_P(MpsProperty, ConflictFree) {
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    MpsOptions options;
+    options.seed = seed;
+    const auto samples = maximal_poisson_disk_sample(*GetParam().field, options);
+    ASSERT_TRUE(find_conflicts(samples).empty()) << "seed " << seed;
+  }
+}
+
+TEST_P(MpsProperty, MaximalByTheExactCheck) {
+  const Domain d = GetParam().field->domain();
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    MpsOptions options;
+    options.seed = seed;
+    const auto samples = maximal_poisson_disk_sample(*GetParam().field, options);
+    const auto report = uncovered_power_vertices(samples, d);
+    ASSERT_TRUE(report.covered()) << "seed " << seed << ": " << report.uncovered
+                                  << " uncovered, e.g. (" << report.examples[0].x << ", "
+                                  << report.examples[0].y << ")";
+    ASSERT_GT(report.vertices_checked, 3u);
+  }
+}
+
+TEST_P(MpsProperty, InsideTheDomainWithTheFieldsRadii) {
+  const SizingField& field = *GetParam().field;
+  const Domain d = field.domain();
+  const RadiusRange range = field.global_range();
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    MpsOptions options;
+    options.seed = seed;
+    for (const Sample& s : maximal_poisson_disk_sample(field, options)) {
+      ASSERT_TRUE(d.contains(s.x, s.y)) << s.x << ", " << s.y;
+      ASSERT_EQ(s.r, field.radius(s.x, s.y));
+      ASSERT_GE(s.r, range.min);
+      ASSERT_LE(s.r, range.max);
+    }
+  }
+}
+
+TEST_P(MpsProperty, SameSeedSameOutputOtherSeedOtherOutput) {
+  MpsOptions a, b;
+  a.seed = b.seed = 42;
+  const auto first = maximal_poisson_disk_sample(*GetParam().field, a);
+  const auto again = maximal_poisson_disk_sample(*GetParam().field, b);
+  ASSERT_EQ(first.size(), again.size());
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    ASSERT_EQ(first[k].x, again[k].x);
+    ASSERT_EQ(first[k].y, again[k].y);
+  }
+  b.seed = 43;
+  const auto other = maximal_poisson_disk_sample(*GetParam().field, b);
+  bool differs = other.size() != first.size();
+  for (std::size_t k = 0; !differs && k < first.size(); ++k) differs = other[k].x != first[k].x;
+  EXPECT_TRUE(differs);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fields, MpsProperty, ::testing::ValuesIn(all_cases()),
+                         [](const auto& param_info) { return param_info.param.name; });
+
+TEST(Mps, DartsPerSquareChangesSpeedNotValidity) {
+  ConstantSizing field({15, 15}, 1);
+  for (double darts : {0.05, 0.3, 2.0, 8.0}) {
+    MpsOptions options;
+    options.darts_per_square = darts;
+    const auto samples = maximal_poisson_disk_sample(field, options);
+    EXPECT_TRUE(find_conflicts(samples).empty());
+    EXPECT_TRUE(uncovered_power_vertices(samples, field.domain()).covered());
+  }
+}
+
+TEST(Mps, InteriorDensityIsThatOfAnUnbiasedMaximalSample) {
+  // The paper's MPS row: N r^2 / area = 0.70 (random sequential adsorption saturates near
+  // 0.697). Measured away from the border, where the border's extra points do not count.
+  ConstantSizing field({200, 200}, 1);
+  double total = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    MpsOptions options;
+    options.seed = seed;
+    std::size_t inside = 0;
+    for (const Sample& s : maximal_poisson_disk_sample(field, options)) {
+      inside += s.x >= 10 && s.x < 190 && s.y >= 10 && s.y < 190;
+    }
+    total += double(inside) / (180.0 * 180.0);
+  }
+  EXPECT_NEAR(total / 4, 0.70, 0.01);
+}
+
+TEST(Mps, RefusesRequestsAboveTheLimit) {
+  ConstantSizing field({1000, 1000}, 0.01);
+  MpsOptions options;
+  options.max_points = 1e6;
+  EXPECT_NEAR(estimate_sample_count(field), 0.7e10, 1e8);
+  EXPECT_THROW(maximal_poisson_disk_sample(field, options), InvalidArgument);
+}
+
+TEST(Mps, RejectsBadOptions) {
+  ConstantSizing field({10, 10}, 1);
+  MpsOptions options;
+  options.darts_per_square = 0;
+  EXPECT_THROW(maximal_poisson_disk_sample(field, options), InvalidArgument);
+  options.darts_per_square = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(maximal_poisson_disk_sample(field, options), InvalidArgument);
+}
+
+TEST(Mps, ReportsProgressUpToOne) {
+  ConstantSizing field({100, 100}, 1);
+  MpsOptions options;
+  double last = -1;
+  bool monotone = true;
+  options.progress = [&](double f) {
+    monotone = monotone && f >= last - 0.2;
+    last = f;
+  };
+  maximal_poisson_disk_sample(field, options);
+  EXPECT_EQ(last, 1.0);
+}
+
+}  // namespace
+}  // namespace stipple
