@@ -1,0 +1,198 @@
+#include "render_pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "command.hpp"
+#include "stipple/renderer/pen_order.hpp"
+#include "stipple/renderer/writers.hpp"
+#include "stipple/sampling/maximal_poisson_disk_sample.hpp"
+#include "stipple/sampling/sift.hpp"
+#include "stipple/sizing/edges.hpp"
+#include "stipple/sizing/gray_image.hpp"
+#include "stipple/sizing/stippling_sizing.hpp"
+
+namespace stipple::app {
+
+namespace {
+
+// N r^2 / area of a maximal sample, sifted and not (ALGORITHM.md, reference figures).
+constexpr double kSiftedDensity = 0.51;
+constexpr double kMpsDensity = 0.70;
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+PageSize parse_page_size(const std::string& text) {
+  PageSize size;
+  const auto x = text.find('x');
+  std::string rest;
+  try {
+    std::size_t used = 0;
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    size.width = std::stod(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("junk");
+    const std::string tail = text.substr(x + 1);
+    size.height = std::stod(tail, &used);
+    rest = tail.substr(used);
+  } catch (const std::exception&) {
+    throw CommandError(exit_usage, "--size: expected WxH followed by mm, in or px (e.g. "
+                                   "210x297mm), got '" + text + "'");
+  }
+  if (rest == "mm") {
+    size.unit = SizeUnit::mm;
+  } else if (rest == "in") {
+    size.unit = SizeUnit::in;
+  } else if (rest == "px") {
+    size.unit = SizeUnit::px;
+  } else {
+    throw CommandError(exit_usage, "--size: unit must be mm, in or px, got '" + text + "'");
+  }
+  if (!std::isfinite(size.width) || !std::isfinite(size.height) || size.width <= 0 ||
+      size.height <= 0) {
+    throw CommandError(exit_usage, "--size: both sides must be > 0, got '" + text + "'");
+  }
+  return size;
+}
+
+renderer::Page make_page(const RenderSettings& s, int image_width, int image_height) {
+  if (!std::isfinite(s.dpi) || s.dpi < 1 || s.dpi > 10'000) {
+    char message[120];
+    std::snprintf(message, sizeof message, "--dpi must be between 1 and 10000, got %g", s.dpi);
+    throw CommandError(exit_usage, message);
+  }
+  renderer::Page page;
+  page.dpi = s.dpi;
+  page.ink = s.ink;
+  page.paper = s.paper;
+  if (s.page_size.width == 0 && s.page_size.height == 0) {
+    const double long_side = 200.0;
+    const double m = std::max(image_width, image_height);
+    page.width_mm = long_side * image_width / m;
+    page.height_mm = long_side * image_height / m;
+  } else {
+    const double per_unit = s.page_size.unit == SizeUnit::mm   ? 1.0
+                            : s.page_size.unit == SizeUnit::in ? 25.4
+                                                               : 25.4 / s.dpi;
+    page.width_mm = s.page_size.width * per_unit;
+    page.height_mm = s.page_size.height * per_unit;
+  }
+  if (!(page.width_mm <= 10'000 && page.height_mm <= 10'000 && page.width_mm >= 1 &&
+        page.height_mm >= 1)) {
+    throw CommandError(exit_usage, "--size: each side must be between 1 mm and 10 m");
+  }
+  return page;
+}
+
+RenderResult render_photo(const std::filesystem::path& input, const RenderSettings& s,
+                          ProgressBar& progress) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!(std::isfinite(s.rmin) && s.rmin >= 0)) throw CommandError(exit_usage, "--rmin must be >= 0");
+  if (!(std::isfinite(s.contrast) && s.contrast >= 0))
+    throw CommandError(exit_usage, "--contrast must be >= 0");
+  if (s.resolution < 2 || s.resolution > 100'000)
+    throw CommandError(exit_usage, "--resolution must be between 2 and 100000");
+  if (!positive(s.dot_scale) || s.dot_scale > 10)
+    throw CommandError(exit_usage, "--dot-scale must be in (0, 10]");
+  if (!positive(s.stroke_scale) || s.stroke_scale > 10)
+    throw CommandError(exit_usage, "--stroke-scale must be in (0, 10]");
+
+  RenderResult result;
+  Stopwatch clock;
+  progress.stage("loading");
+  sizing::GrayImage gray;
+  try {
+    gray = sizing::load_gray_image(input, s.tone);
+  } catch (const sizing::ImageError& e) {
+    throw CommandError(exit_input, e.what());
+  } catch (const InvalidArgument& e) {
+    throw CommandError(exit_usage, e.what());
+  }
+  result.image_width = gray.width;
+  result.image_height = gray.height;
+  result.page = make_page(s, gray.width, gray.height);
+  result.times.load = clock.lap();
+
+  progress.stage("sizing");
+  const int long_side = std::max(gray.width, gray.height);
+  const double rmin = s.rmin > 0 ? s.rmin
+                                 : std::numbers::sqrt2 *
+                                       std::max(1.0, double(long_side) / s.resolution);
+  result.rmin = rmin;
+  const double density = s.sift ? kSiftedDensity : kMpsDensity;
+  // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
+  // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
+  sizing::GrayImage toned;
+  if (s.match_tone && s.contrast > 0) {
+    toned = gray;
+    for (float& v : toned.values) v = float(sizing::linear_to_srgb(v));
+    toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
+  }
+  const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
+  const GridSizing field = sizing::stippling_sizing_field(field_gray, rmin, s.contrast);
+  result.times.field = clock.lap();
+
+  const double estimate = estimate_sample_count(field);
+  if (estimate > s.max_points) {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  "this render makes about %.3g dots, more than --max-points %.3g (raise "
+                  "--rmin or lower --resolution)",
+                  estimate, s.max_points);
+    throw CommandError(exit_usage, message);
+  }
+  progress.stage("sampling");
+  MpsOptions mps;
+  mps.seed = s.seed;
+  mps.progress = progress.callback();
+  result.samples = maximal_poisson_disk_sample(field, mps);
+  result.sampled = result.samples.size();
+  result.times.sample = clock.lap();
+
+  if (s.sift) {
+    progress.stage("sifting");
+    SiftOptions options;
+    options.seed = s.seed;
+    options.progress = progress.callback();
+    result.samples = sift(result.samples, field, options);
+    result.times.sift = clock.lap();
+  }
+
+  renderer::Drawing& drawing = result.drawing;
+  drawing.width = gray.width;
+  drawing.height = gray.height;
+  drawing.stroke_width = s.stroke_scale * rmin;
+  if (s.edges) {
+    progress.stage("edges");
+    try {
+      for (auto& stroke : sizing::detect_edges(gray, s.edge_options))
+        drawing.strokes.push_back(std::move(stroke));
+    } catch (const InvalidArgument& e) {
+      throw CommandError(exit_usage, e.what());
+    }
+  }
+  const double dot_radius = s.dot_scale * rmin;
+  drawing.dots.reserve(result.samples.size());
+  for (const Sample& p : result.samples) drawing.dots.push_back({p.x, p.y, dot_radius});
+  renderer::order_for_plotting(drawing);
+  result.times.edges = clock.lap();
+  progress.update(1.0);
+  return result;
+}
+
+}  // namespace stipple::app
