@@ -14,8 +14,8 @@ namespace stipple {
 
 struct TriangleMesh {
   static constexpr std::uint32_t no_neighbor = 0xFFFFFFFFu;
-  /// One vertex per input sample, in input order (a duplicate point keeps its slot but is used
-  /// by no triangle).
+  /// One vertex per input sample, in input order. Of equal points, one (which is unspecified)
+  /// is used by the triangles and the others by none.
   std::vector<Point2> vertices;
   /// Counter-clockwise in a y-up frame (in image coordinates, y down, they appear clockwise).
   std::vector<std::array<std::uint32_t, 3>> triangles;
