@@ -223,6 +223,16 @@ bool valid_utf8(std::string_view text) {
   return true;
 }
 
+bool has_control(std::string_view text) {
+  return std::any_of(text.begin(), text.end(),
+                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+bool is_one_line(std::string_view text, std::size_t min_size, std::size_t max_size) {
+  return valid_utf8(text) && !has_control(text) && text.size() >= min_size &&
+         text.size() <= max_size;
+}
+
 // name and description: shown on one line by `stipple styles`.
 std::string read_line(const Value& value, std::string_view key, std::size_t min_size,
                       std::size_t max_size) {
@@ -230,8 +240,7 @@ std::string read_line(const Value& value, std::string_view key, std::size_t min_
   if (!valid_utf8(text)) {
     fail(Kind::out_of_range, value.where, std::string(key) + " is not valid UTF-8");
   }
-  if (std::any_of(text.begin(), text.end(),
-                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+  if (has_control(text)) {
     fail(Kind::out_of_range, value.where,
          std::string(key) + " must be one line without control characters");
   }
@@ -442,7 +451,8 @@ std::string suggestion(std::string_view key) {
     return dot == std::string_view::npos ? k : k.substr(dot + 1);
   };
   std::string_view best;
-  std::size_t best_distance = 3;
+  // Two edits for a long key, one for a short one ("nope" is not a misspelt "name").
+  std::size_t best_distance = key.size() >= 6 ? 3 : 2;
   for (const Field& field : fields()) {
     std::size_t distance = edit_distance(key, field.key);
     if (last(field.key) == last(key)) distance = std::min<std::size_t>(distance, 1);
@@ -471,21 +481,21 @@ class Layer {
   void check(const Style& style) const {
     if (!(style.tone.black_point < style.tone.white_point)) {
       fail_at({"tone.black_point", "tone.white_point"},
-              "tone.black_point (" + format_number(style.tone.black_point) +
-                  ") must be below tone.white_point (" + format_number(style.tone.white_point) +
+              "tone.black_point (" + plain_number(style.tone.black_point) +
+                  ") must be below tone.white_point (" + plain_number(style.tone.white_point) +
                   ")");
     }
     if (style.dots.radius_mode == RadiusMode::relative && style.dots.radius > 4) {
       fail_at({"dots.radius", "dots.radius_mode"},
               "dots.radius must be in (0, 4] when dots.radius_mode is relative, got " +
-                  format_number(style.dots.radius));
+                  plain_number(style.dots.radius));
     }
     for (const auto& [key, length] : {std::pair{"page.width", style.page.width},
                                       std::pair{"page.height", style.page.height}}) {
       if (length && !(2 * style.page.margin < *length)) {
         fail_at({"page.margin", key},
-                std::string("page.margin (") + format_number(style.page.margin) +
-                    ") leaves no room on a " + key + " of " + format_number(*length));
+                std::string("page.margin (") + plain_number(style.page.margin) +
+                    ") leaves no room on a " + key + " of " + plain_number(*length));
       }
     }
   }
@@ -631,10 +641,9 @@ class Loader {
       style = load_reference(inherits, folder, &value.where);
     }
     // Not inherited: they describe this file.
+    // The stem must itself be a valid name, or to_toml would write what cannot load back.
     style.name = std::filesystem::path(file).stem().string();
-    if (style.name.empty() || style.name.size() > 64 || !valid_utf8(style.name)) {
-      style.name = "style";
-    }
+    if (!is_one_line(style.name, 1, 64)) style.name = "style";
     style.description.clear();
     style.inherits = inherits;
 

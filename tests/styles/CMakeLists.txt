@@ -9,11 +9,12 @@ foreach(test ${tests})
 endforeach()
 
 # A coverage-guided libFuzzer target, only when the compiler is clang:
-#   cmake -DCMAKE_CXX_COMPILER=clang++ ...; ./styles_loader_fuzzer tests/styles/regressions
+#   cmake -DCMAKE_CXX_COMPILER=clang++ ...; ./styles_loader_fuzzer -dict=<src>/tests/styles/toml.dict
+#   CORPUS <src>/styles/presets <src>/tests/styles/regressions
 # Crashes it finds belong in regressions/ (see regressions_test.cpp).
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+if(TARGET stipple_styles_fuzzing)
   add_executable(styles_loader_fuzzer loader_fuzzer.cpp)
-  target_compile_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(styles_loader_fuzzer PRIVATE stipple::styles stipple_warnings)
+  target_compile_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(styles_loader_fuzzer PRIVATE stipple_styles_fuzzing stipple_warnings)
 endif()

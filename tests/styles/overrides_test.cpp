@@ -119,6 +119,15 @@ TEST(Loading, FileWithoutSlashOrTomlEndingIsStillAFile) {
   EXPECT_FALSE(is_path_reference("paper"));
 }
 
+TEST(Loading, NameDefaultsToTheStemOnlyWhenThatIsAValidName) {
+  EXPECT_EQ(load_style_text("", "dir/mine.toml").name, "mine");
+  // A stem with a control character would serialize to text that cannot load back.
+  const Style style = load_style_text("", "a\nb.toml");
+  EXPECT_EQ(style.name, "style");
+  EXPECT_EQ(load_style_text(to_toml(style), "x.toml"), style);
+  EXPECT_EQ(load_style_text("", std::string(70, 'n') + ".toml").name, "style");
+}
+
 TEST(Overrides, WinOverThePreset) {
   Style style = load_style("fine");
   apply_overrides(style, {"dots.color=#ff0000", "tone.gamma=2", "edges.enabled=false",
