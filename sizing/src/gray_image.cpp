@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "stipple/sampling/types.hpp"
 
@@ -54,6 +58,31 @@ void apply_exif_orientation(int orientation, int& width, int& height,
 
 namespace {
 
+// libpng (inside OpenImageIO 2.4) prints "libpng error: ..." on stderr before OpenImageIO
+// reports the same failure; our error is the one line a user should see, so stderr is
+// silenced while a file is decoded.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
 void check_tone(const ToneOptions& t) {
   auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(t.black_point) || !finite(t.white_point) || t.black_point < 0 ||
@@ -95,6 +124,7 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   // rather than in OpenImageIO's encoded values.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
+  const QuietStderr quiet;
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) {
     std::string why = OIIO::geterror();
