@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
+#include <utility>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -19,14 +21,21 @@ double estimate_sample_count(const SizingField& field) {
 
 namespace {
 
-constexpr std::int32_t empty_cell = -1;    // no sample, not known to be covered
-constexpr std::int32_t covered_cell = -2;  // no sample, inside one disk
+/// A background grid cell: its sample's coordinates, or a marker in x. The markers are
+/// infinities so that distance tests against an empty cell fail without a branch.
+struct Cell {
+  double x, y;
+};
+constexpr double empty_cell = std::numeric_limits<double>::infinity();     // not covered yet
+constexpr double covered_cell = -std::numeric_limits<double>::infinity();  // inside one disk
 
-/// One pass of the flat quadtree: squares of side `side`, given by their top-left corners.
+/// A square of the flat quadtree, by its top-left corner (the side is the pass's).
 struct Square {
   double x, y;
 };
 
+/// kConstant: the field has one radius, so no radius is stored or looked up per sample.
+template <bool kConstant>
 class Sampler {
  public:
   Sampler(const SizingField& field, const MpsOptions& options)
@@ -35,7 +44,10 @@ class Sampler {
         domain_(field.domain()),
         rmin_(field.global_range().min),
         rmax_(field.global_range().max),
-        cell_(rmin_ / std::sqrt(2.0)),
+        // A hair under rmin / sqrt 2, so that a cell's diagonal stays below rmin whatever the
+        // rounding of the cell arithmetic: two points of one cell always conflict.
+        cell_(rmin_ / std::sqrt(2.0) * (1 - 1e-9)),
+        inverse_cell_(1 / cell_),
         rng_(options.seed) {
     const double nx = std::ceil(domain_.width / cell_);
     const double ny = std::ceil(domain_.height / cell_);
@@ -45,8 +57,9 @@ class Sampler {
     }
     columns_ = std::max(1, static_cast<int>(nx));
     rows_ = std::max(1, static_cast<int>(ny));
-    cells_.assign(std::size_t(columns_) * rows_, empty_cell);
-    samples_.reserve(static_cast<std::size_t>(estimate_sample_count(field) * 1.05) + 16);
+    cells_.assign(std::size_t(columns_) * rows_, Cell{empty_cell, 0});
+    if constexpr (!kConstant) radii_.assign(cells_.size(), 0);
+    expected_ = std::max(1.0, estimate_sample_count(field));
   }
 
   std::vector<Sample> run() {
@@ -54,22 +67,36 @@ class Sampler {
     refine_passes();
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
-    out.reserve(samples_.size());
-    for (std::int32_t state : cells_) {
-      if (state >= 0) out.push_back(samples_[std::size_t(state)]);
+    out.reserve(count_);
+    for (std::size_t k = 0; k < cells_.size(); ++k) {
+      if (std::isfinite(cells_[k].x)) out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
     }
     if (options_.progress) options_.progress(1.0);
     return out;
   }
 
  private:
+  double radius_of(std::size_t cell) const {
+    if constexpr (kConstant) {
+      return rmin_;
+    } else {
+      return radii_[cell];
+    }
+  }
+  double radius_at(double x, double y) const {
+    if constexpr (kConstant) {
+      return rmin_;
+    } else {
+      return field_.radius(x, y);
+    }
+  }
   // Cell index of a coordinate, clamped to the grid.
   int column_of(double x) const {
-    const double c = std::floor(x / cell_);
+    const double c = std::floor(x * inverse_cell_);
     return c < 0 ? 0 : (c >= columns_ ? columns_ - 1 : static_cast<int>(c));
   }
   int row_of(double y) const {
-    const double c = std::floor(y / cell_);
+    const double c = std::floor(y * inverse_cell_);
     return c < 0 ? 0 : (c >= rows_ ? rows_ - 1 : static_cast<int>(c));
   }
 
@@ -79,115 +106,176 @@ class Sampler {
     const int i0 = column_of(x - r), i1 = column_of(x + r);
     const int j0 = row_of(y - r), j1 = row_of(y + r);
     for (int j = j0; j <= j1; ++j) {
-      const std::int32_t* row = &cells_[std::size_t(j) * columns_];
+      const std::size_t row = std::size_t(j) * columns_;
       for (int i = i0; i <= i1; ++i) {
-        const std::int32_t state = row[i];
-        if (state < 0) continue;
-        const Sample& s = samples_[std::size_t(state)];
-        const double dx = s.x - x, dy = s.y - y;
-        const double m = std::min(r, s.r);
+        const Cell& c = cells_[row + i];
+        const double dx = c.x - x, dy = c.y - y;  // infinite for an empty cell
+        double m = r;
+        if constexpr (!kConstant) m = std::min(r, radii_[row + i]);
         if (dx * dx + dy * dy < m * m) return true;
       }
     }
     return false;
   }
 
-  /// True when one disk strictly contains the whole box [x0, x1] x [y0, y1].
-  bool covered(double x0, double y0, double x1, double y1) const {
-    const double reach = rmax_ == rmin_ ? rmax_
-                                        : field_.radius_range({std::max(0.0, x0 - rmax_),
-                                                               std::max(0.0, y0 - rmax_),
-                                                               std::min(domain_.width, x1 + rmax_),
-                                                               std::min(domain_.height,
-                                                                        y1 + rmax_)})
-                                              .max;
-    const int i0 = column_of(x0 - reach), i1 = column_of(x1 + reach);
-    const int j0 = row_of(y0 - reach), j1 = row_of(y1 + reach);
+  /// The samples that can cover a child of the square [x0, x0 + side]^2 (children clipped
+  /// to the domain), into candidates_ as cell indices. The square's center, clamped to the
+  /// domain, is a point of every non-empty clipped child, so a disk that strictly contains a
+  /// child strictly contains that point: only samples within r of it qualify.
+  void gather_candidates(double x0, double y0, double side) {
+    candidates_.clear();
+    const double cx = std::min(x0 + side / 2, domain_.width);
+    const double cy = std::min(y0 + side / 2, domain_.height);
+    double reach = rmax_;
+    if constexpr (!kConstant) {
+      reach = field_
+                  .radius_range({std::max(0.0, cx - rmax_), std::max(0.0, cy - rmax_),
+                                 std::min(domain_.width, cx + rmax_),
+                                 std::min(domain_.height, cy + rmax_)})
+                  .max;
+    }
+    const int i0 = column_of(cx - reach), i1 = column_of(cx + reach);
+    const int j0 = row_of(cy - reach), j1 = row_of(cy + reach);
     for (int j = j0; j <= j1; ++j) {
-      const std::int32_t* row = &cells_[std::size_t(j) * columns_];
+      const std::size_t row = std::size_t(j) * columns_;
       for (int i = i0; i <= i1; ++i) {
-        const std::int32_t state = row[i];
-        if (state < 0) continue;
-        const Sample& s = samples_[std::size_t(state)];
-        // The farthest point of the box from s is a corner.
-        const double dx = std::max(std::abs(s.x - x0), std::abs(s.x - x1));
-        const double dy = std::max(std::abs(s.y - y0), std::abs(s.y - y1));
-        if (dx * dx + dy * dy < s.r * s.r) return true;
+        const Cell& c = cells_[row + i];
+        const double dx = c.x - cx, dy = c.y - cy;  // infinite for an empty cell
+        const double r = radius_of(row + i);
+        if (dx * dx + dy * dy < r * r) candidates_.push_back(row + i);
       }
+    }
+  }
+
+  /// True when one of candidates_ strictly contains the whole box [x0, x1] x [y0, y1].
+  bool covered_by_candidate(double x0, double y0, double x1, double y1) const {
+    for (std::size_t k : candidates_) {
+      const Cell& c = cells_[k];
+      // The farthest point of the box from the sample is a corner.
+      const double dx = std::max(std::abs(c.x - x0), std::abs(c.x - x1));
+      const double dy = std::max(std::abs(c.y - y0), std::abs(c.y - y1));
+      const double r = radius_of(k);
+      if (dx * dx + dy * dy < r * r) return true;
     }
     return false;
   }
 
-  void accept(double x, double y, double r, int column, int row) {
-    const std::size_t cell = std::size_t(row) * columns_ + column;
-    assert(cells_[cell] < 0);
-    cells_[cell] = static_cast<std::int32_t>(samples_.size());
-    samples_.push_back({x, y, r});
+  void accept(double x, double y, double r) {
+    const std::size_t cell = std::size_t(row_of(y)) * columns_ + column_of(x);
+    // Two points of one cell are closer than its diagonal rmin: the conflict test has
+    // already rejected a second sample in a cell.
+    if (std::isfinite(cells_[cell].x)) {
+      throw std::logic_error("maximal_poisson_disk_sample: two samples in one cell");
+    }
+    cells_[cell] = {x, y};
+    if constexpr (!kConstant) radii_[cell] = r;
+    ++count_;
+    if ((count_ & 0xFFFF) == 0 && options_.progress) {
+      options_.progress(std::min(0.99, 0.95 * double(count_) / expected_));
+    }
   }
 
-  /// Marks the empty cells that the new disk covers entirely, so that darts skip them.
-  void mark_covered_cells(const Sample& s) {
-    const int i0 = column_of(s.x - s.r), i1 = column_of(s.x + s.r);
-    const int j0 = row_of(s.y - s.r), j1 = row_of(s.y + s.r);
-    const double r2 = s.r * s.r;
+  /// Marks the empty cells that a new disk covers entirely, so that darts skip them.
+  void mark_covered_cells(double x, double y, double r) {
+    const int i0 = column_of(x - r), i1 = column_of(x + r);
+    const int j0 = row_of(y - r), j1 = row_of(y + r);
+    const double r2 = r * r;
     for (int j = j0; j <= j1; ++j) {
       const double cy0 = j * cell_, cy1 = std::min(cy0 + cell_, domain_.height);
-      const double dy = std::max(std::abs(s.y - cy0), std::abs(s.y - cy1));
+      const double dy = std::max(std::abs(y - cy0), std::abs(y - cy1));
       if (dy * dy >= r2) continue;
-      std::int32_t* row = &cells_[std::size_t(j) * columns_];
+      const std::size_t row = std::size_t(j) * columns_;
       for (int i = i0; i <= i1; ++i) {
-        if (row[i] != empty_cell) continue;
+        Cell& c = cells_[row + i];
+        if (c.x != empty_cell) continue;
         const double cx0 = i * cell_, cx1 = std::min(cx0 + cell_, domain_.width);
-        const double dx = std::max(std::abs(s.x - cx0), std::abs(s.x - cx1));
-        if (dx * dx + dy * dy < r2) row[i] = covered_cell;
+        const double dx = std::max(std::abs(x - cx0), std::abs(x - cx1));
+        if (dx * dx + dy * dy < r2) c.x = covered_cell;
       }
     }
   }
 
-  void report(double done) {
-    if (options_.progress) options_.progress(std::min(0.99, done));
+  /// Fetches the cache lines a conflict test at (x, y) reads, ahead of time.
+  void prefetch_around(double x, double y) const {
+    const int i = column_of(x - rmax_);
+    const int j0 = row_of(y - rmax_), j1 = row_of(y + rmax_);
+    for (int j = j0; j <= j1; ++j) __builtin_prefetch(&cells_[std::size_t(j) * columns_ + i]);
+  }
+
+  /// A dart of a batch: where it lands and which list entry it was drawn from.
+  struct Dart {
+    std::size_t entry;
+    double x, y;
+  };
+
+  /// Throws `darts` darts, each into a uniformly chosen entry of `list` (cells or squares of
+  /// side `side`), and removes the entries that got a sample or are known to be covered.
+  /// Darts go in batches drawn from the list as it stands at the batch's start, so the cells
+  /// they test can be prefetched; a dart into an entry that an earlier dart of its batch took
+  /// is rejected like any conflicting dart, so the choice stays uniform over the live list.
+  template <class Entry, class Origin, class Dead>
+  void throw_darts(std::vector<Entry>& list, std::uint64_t darts, double side, Origin origin,
+                   Dead dead, bool mark_covered) {
+    constexpr std::size_t batch_size = 64;
+    Dart batch[batch_size];
+    std::vector<std::size_t> finished;
+    while (darts > 0 && !list.empty()) {
+      const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(darts, batch_size));
+      darts -= n;
+      for (std::size_t b = 0; b < n; ++b) {
+        const std::size_t k = rng_.below(list.size());
+        const auto [x0, y0] = origin(list[k]);
+        const double x = x0 + rng_.uniform() * (std::min(x0 + side, domain_.width) - x0);
+        const double y = y0 + rng_.uniform() * (std::min(y0 + side, domain_.height) - y0);
+        batch[b] = {k, x, y};
+        prefetch_around(x, y);
+      }
+      finished.clear();
+      for (std::size_t b = 0; b < n; ++b) {
+        const Dart& d = batch[b];
+        if (dead(list[d.entry])) {
+          finished.push_back(d.entry);
+          continue;
+        }
+        const double r = radius_at(d.x, d.y);
+        if (conflicts(d.x, d.y, r)) continue;
+        accept(d.x, d.y, r);
+        if (mark_covered) mark_covered_cells(d.x, d.y, r);
+        finished.push_back(d.entry);
+      }
+      // Swap-remove from the back so that the indices still to remove stay valid.
+      std::sort(finished.begin(), finished.end(), std::greater<>());
+      finished.erase(std::unique(finished.begin(), finished.end()), finished.end());
+      for (std::size_t k : finished) {
+        list[k] = list.back();
+        list.pop_back();
+      }
+    }
   }
 
   /// Dart throwing into the background grid's cells.
   void first_pass() {
     std::vector<std::uint32_t> active(cells_.size());
     for (std::size_t k = 0; k < active.size(); ++k) active[k] = static_cast<std::uint32_t>(k);
-    const double expected = std::max(1.0, estimate_sample_count(field_));
     const std::uint64_t darts =
         static_cast<std::uint64_t>(options_.darts_per_square * double(active.size())) + 1;
-    for (std::uint64_t dart = 0; dart < darts && !active.empty(); ++dart) {
-      const std::size_t k = rng_.below(active.size());
-      const std::uint32_t cell = active[k];
-      if (cells_[cell] != empty_cell) {  // covered or taken since it was listed
-        active[k] = active.back();
-        active.pop_back();
-        continue;
-      }
-      const int column = static_cast<int>(cell % std::uint32_t(columns_));
-      const int row = static_cast<int>(cell / std::uint32_t(columns_));
-      const double x0 = column * cell_, y0 = row * cell_;
-      const double x = x0 + rng_.uniform() * (std::min(x0 + cell_, domain_.width) - x0);
-      const double y = y0 + rng_.uniform() * (std::min(y0 + cell_, domain_.height) - y0);
-      const double r = field_.radius(x, y);
-      if (conflicts(x, y, r)) continue;
-      accept(x, y, r, column, row);
-      mark_covered_cells(samples_.back());
-      active[k] = active.back();
-      active.pop_back();
-      if ((samples_.size() & 0xFFFF) == 0) report(0.9 * double(samples_.size()) / expected);
+    throw_darts(
+        active, darts, cell_,
+        [this](std::uint32_t cell) {
+          return std::pair{double(cell % std::uint32_t(columns_)) * cell_,
+                           double(cell / std::uint32_t(columns_)) * cell_};
+        },
+        [this](std::uint32_t cell) { return cells_[cell].x != empty_cell; }, true);
+    // The survivors in row-major order, independent of the order of the list.
+    std::size_t live = 0;
+    for (const Cell& c : cells_) live += c.x == empty_cell;
+    active = {};
+    squares_.reserve(live);
+    for (std::size_t k = 0; k < cells_.size(); ++k) {
+      if (cells_[k].x != empty_cell) continue;
+      squares_.push_back({double(k % std::size_t(columns_)) * cell_,
+                          double(k / std::size_t(columns_)) * cell_});
     }
-    squares_.clear();
-    squares_.reserve(active.size());
-    for (std::uint32_t cell : active) {
-      if (cells_[cell] != empty_cell) continue;
-      const int column = static_cast<int>(cell % std::uint32_t(columns_));
-      const int row = static_cast<int>(cell / std::uint32_t(columns_));
-      squares_.push_back({column * cell_, row * cell_});
-    }
-    // Keep the pass order independent of the dart history's swaps: row-major.
-    std::sort(squares_.begin(), squares_.end(), [](const Square& a, const Square& b) {
-      return a.y != b.y ? a.y < b.y : a.x < b.x;
-    });
     side_ = cell_;
   }
 
@@ -195,7 +283,6 @@ class Sampler {
   /// throw darts into the survivors; repeat until no square is left.
   void refine_passes() {
     std::vector<Square> children;
-    const double expected = std::max(1.0, estimate_sample_count(field_));
     for (int level = 1; !squares_.empty(); ++level) {
       if (level > 60) {
         throw std::logic_error("maximal_poisson_disk_sample: refinement did not terminate (" +
@@ -204,30 +291,22 @@ class Sampler {
       const double half = side_ / 2;
       children.clear();
       for (const Square& q : squares_) {
+        gather_candidates(q.x, q.y, side_);
         for (int c = 0; c < 4; ++c) {
           const double x0 = q.x + (c & 1) * half, y0 = q.y + (c >> 1) * half;
           if (x0 >= domain_.width || y0 >= domain_.height) continue;
           const double x1 = std::min(x0 + half, domain_.width);
           const double y1 = std::min(y0 + half, domain_.height);
-          if (!covered(x0, y0, x1, y1)) children.push_back({x0, y0});
+          if (!covered_by_candidate(x0, y0, x1, y1)) children.push_back({x0, y0});
         }
       }
       squares_.swap(children);
       side_ = half;
       const std::uint64_t darts =
           static_cast<std::uint64_t>(options_.darts_per_square * double(squares_.size())) + 1;
-      for (std::uint64_t dart = 0; dart < darts && !squares_.empty(); ++dart) {
-        const std::size_t k = rng_.below(squares_.size());
-        const Square q = squares_[k];
-        const double x = q.x + rng_.uniform() * (std::min(q.x + side_, domain_.width) - q.x);
-        const double y = q.y + rng_.uniform() * (std::min(q.y + side_, domain_.height) - q.y);
-        const double r = field_.radius(x, y);
-        if (conflicts(x, y, r)) continue;
-        accept(x, y, r, column_of(x), row_of(y));
-        squares_[k] = squares_.back();
-        squares_.pop_back();
-      }
-      report(0.9 * double(samples_.size()) / expected + 0.01 * level);
+      throw_darts(
+          squares_, darts, side_, [](const Square& q) { return std::pair{q.x, q.y}; },
+          [](const Square&) { return false; }, false);
     }
   }
 
@@ -236,12 +315,16 @@ class Sampler {
   Domain domain_;
   double rmin_, rmax_;
   double cell_;  // background grid cell side: rmin / sqrt(2), so a cell holds one sample
+  double inverse_cell_;
   int columns_ = 0, rows_ = 0;
   Rng rng_;
-  std::vector<std::int32_t> cells_;  // sample index, empty_cell or covered_cell
-  std::vector<Sample> samples_;      // in acceptance order
+  std::vector<Cell> cells_;     // row-major; a sample, empty_cell or covered_cell in x
+  std::vector<double> radii_;   // per cell, variable fields only
   std::vector<Square> squares_;
+  std::vector<std::size_t> candidates_;  // scratch of gather_candidates
   double side_ = 0;
+  std::size_t count_ = 0;
+  double expected_ = 1;
 };
 
 }  // namespace
@@ -268,7 +351,8 @@ std::vector<Sample> maximal_poisson_disk_sample(const SizingField& field,
                   options.max_points);
     throw InvalidArgument(message);
   }
-  return Sampler(field, options).run();
+  if (range.min == range.max) return Sampler<true>(field, options).run();
+  return Sampler<false>(field, options).run();
 }
 
 }  // namespace stipple

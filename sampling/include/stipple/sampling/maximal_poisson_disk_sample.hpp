@@ -15,7 +15,7 @@ namespace stipple {
 struct MpsOptions {
   std::uint64_t seed = 1;
   /// Darts thrown per active square in each pass (a speed knob; the output stays maximal).
-  double darts_per_square = 0.6;
+  double darts_per_square = 1.0;
   /// Refuse (InvalidArgument) when the estimated point count exceeds this; 0 means no limit.
   double max_points = 0;
   ProgressCallback progress;

@@ -1,0 +1,167 @@
+// Figures of the maximal Poisson-disk sampler: interior density, speed against a Bridson
+// sampler, peak bytes per point, and points per second from 100k to 4M points.
+// Usage: bench_mps [--quick]
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "memory_counter.hpp"
+#include "stipple/sampling/checks.hpp"
+#include "stipple/sampling/maximal_poisson_disk_sample.hpp"
+#include "stipple/sampling/random.hpp"
+
+using namespace stipple;
+
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+/// Bridson 2007: active list, k = 30 tries in the annulus [r, 2r] around an active point.
+/// Not maximal (it leaves holes); the usual fast sampler to beat.
+std::vector<Sample> bridson(Domain d, double r, std::uint64_t seed, int tries = 30) {
+  Rng rng(seed);
+  const double cell = r / std::sqrt(2.0);
+  const int nx = int(std::ceil(d.width / cell)), ny = int(std::ceil(d.height / cell));
+  std::vector<std::int32_t> grid(std::size_t(nx) * ny, -1);
+  std::vector<Sample> samples;
+  std::vector<std::uint32_t> active;
+  auto add = [&](double x, double y) {
+    grid[std::size_t(int(y / cell)) * nx + int(x / cell)] = std::int32_t(samples.size());
+    active.push_back(std::uint32_t(samples.size()));
+    samples.push_back({x, y, r});
+  };
+  auto fits = [&](double x, double y) {
+    if (x < 0 || y < 0 || x >= d.width || y >= d.height) return false;
+    const int i = int(x / cell), j = int(y / cell);
+    for (int jj = std::max(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj) {
+      for (int ii = std::max(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii) {
+        const std::int32_t k = grid[std::size_t(jj) * nx + ii];
+        if (k < 0) continue;
+        const double dx = samples[k].x - x, dy = samples[k].y - y;
+        if (dx * dx + dy * dy < r * r) return false;
+      }
+    }
+    return true;
+  };
+  add(rng.uniform() * d.width, rng.uniform() * d.height);
+  while (!active.empty()) {
+    const std::size_t a = rng.below(active.size());
+    const Sample s = samples[active[a]];
+    bool found = false;
+    for (int t = 0; t < tries && !found; ++t) {
+      const double angle = 2 * M_PI * rng.uniform();
+      const double radius = r * std::sqrt(1 + 3 * rng.uniform());  // uniform in the annulus
+      const double x = s.x + radius * std::cos(angle), y = s.y + radius * std::sin(angle);
+      if (fits(x, y)) {
+        add(x, y);
+        found = true;
+      }
+    }
+    if (!found) {
+      active[a] = active.back();
+      active.pop_back();
+    }
+  }
+  return samples;
+}
+
+struct Run {
+  std::size_t points;
+  double seconds;
+  double bytes_per_point;
+};
+
+Run run_mps(const SizingField& field, std::uint64_t seed) {
+  MpsOptions options;
+  options.seed = seed;
+  const std::size_t baseline = bench::reset_peak();
+  const double t0 = now_seconds();
+  const auto samples = maximal_poisson_disk_sample(field, options);
+  const double t1 = now_seconds();
+  const double peak = double(bench::peak_bytes.load() - baseline);
+  return {samples.size(), t1 - t0, peak / double(samples.size())};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+
+  std::printf("== interior density, r = 1 (paper MPS: 0.70; RSA saturation 0.697)\n");
+  {
+    const double side = quick ? 150 : 400, band = 5;
+    ConstantSizing field({side, side}, 1);
+    double sum = 0, sum2 = 0;
+    const int seeds = quick ? 3 : 8;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      MpsOptions options;
+      options.seed = seed;
+      std::size_t inside = 0;
+      for (const Sample& s : maximal_poisson_disk_sample(field, options)) {
+        inside += s.x >= band && s.y >= band && s.x < side - band && s.y < side - band;
+      }
+      const double density = double(inside) / ((side - 2 * band) * (side - 2 * band));
+      sum += density, sum2 += density * density;
+    }
+    const double mean = sum / seeds;
+    std::printf("density N r^2 / area (interior): %.4f +- %.4f over %d seeds of %gx%g\n", mean,
+                std::sqrt(std::max(0.0, sum2 / seeds - mean * mean)), seeds, side, side);
+  }
+
+  std::printf("\n== speed, r = 1 on 1000 x 1000, one thread\n");
+  {
+    const double side = quick ? 400 : 1000;
+    ConstantSizing field({side, side}, 1);
+    const Run mps = run_mps(field, 1);
+    const double t0 = now_seconds();
+    const auto b = bridson({side, side}, 1, 1);
+    const double t1 = now_seconds();
+    const auto coverage = uncovered_power_vertices(b, {side, side});
+    std::printf("mps:     %zu points in %.3f s = %.0f points/s, %.1f peak bytes/point\n",
+                mps.points, mps.seconds, mps.points / mps.seconds, mps.bytes_per_point);
+    std::printf("bridson: %zu points in %.3f s = %.0f points/s (30 tries, not maximal: %zu "
+                "uncovered power vertices)\n",
+                b.size(), t1 - t0, b.size() / (t1 - t0), coverage.uncovered);
+    std::printf("ratio mps/bridson time: %.2f\n", mps.seconds / (t1 - t0));
+  }
+
+  std::printf("\n== linearity, r = 1 (points/s should stay within 25%%)\n");
+  {
+    std::vector<double> targets = {1e5, 1e6, 4e6};
+    if (quick) targets = {1e5, 4e5};
+    double first = 0;
+    for (double n : targets) {
+      const double side = std::sqrt(n / 0.70);
+      ConstantSizing field({side, side}, 1);
+      const Run run = run_mps(field, 7);
+      const double rate = run.points / run.seconds;
+      if (first == 0) first = rate;
+      std::printf("%8zu points: %.3f s, %.0f points/s (%.2f of the first), %.1f bytes/point\n",
+                  run.points, run.seconds, rate, rate / first, run.bytes_per_point);
+    }
+  }
+
+  std::printf("\n== variable radius: r = sqrt2 (1 + 9 g^2) on a synthetic 1024 x 1024 photo\n");
+  {
+    const int n = quick ? 512 : 1024;
+    std::vector<float> radii(std::size_t(n) * n);
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const double g = 0.5 + 0.5 * std::sin(x / 37.0) * std::cos(y / 23.0);
+        radii[std::size_t(y) * n + x] = float(std::sqrt(2.0) * (1 + 9 * g * g));
+      }
+    }
+    GridSizing field(n, n, 1, 1, radii);
+    const Run run = run_mps(field, 3);
+    std::printf("%zu points in %.3f s = %.0f points/s, %.1f peak bytes/point\n", run.points,
+                run.seconds, run.points / run.seconds, run.bytes_per_point);
+  }
+  return 0;
+}
