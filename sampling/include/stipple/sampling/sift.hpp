@@ -20,9 +20,19 @@ enum class PairOrder {
   sweep,           // edges in the order of their midpoints' x
 };
 
+/// Where, inside the region of valid replacements, the new point o is drawn.
+enum class Placement {
+  uniform,   // the first valid dart of the flat quadtree: uniform over the valid region (paper)
+  max_slack  // of up to 4 valid darts, the one whose disk covers the void corners deepest
+};
+
 struct SiftOptions {
   std::uint64_t seed = 1;
   PairOrder order = PairOrder::random;
+  Placement placement = Placement::uniform;
+  /// Runs CGAL's validity check of the final regular triangulation (linear time) and stores
+  /// the answer in SiftStats::triangulation_valid. For tests.
+  bool validate_triangulation = false;
   ProgressCallback progress;
 };
 
@@ -33,14 +43,22 @@ struct SiftStats {
   std::size_t pairs_replaced = 0;
   std::size_t hidden_dropped = 0;  // redundant samples (empty power cell) dropped outright
   std::size_t passes = 0;
+  bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
 };
 
 /// Sifts `samples` over `field.domain()`.
 /// Preconditions: the samples lie in the domain, are conflict-free and cover it (callers that
 /// accept foreign input check first with checks.hpp); r_i is the sample's own radius.
-/// Guarantees (tests/sampling/sift_test.cpp): the output is conflict-free and maximal, lies in
-/// the domain, has no more points than the input, every new point o has r = field.radius(o),
-/// and the same input, field and options give the same output.
+/// Throws InvalidArgument for a sample outside the domain or a radius that is not finite > 0.
+/// Guarantees (tests/sampling/sift_test.cpp):
+///  - every replacement o satisfies |x_i - o| >= r_i for every remaining x_i (paper eq. 2a),
+///    so no conflict is created, and its disk r(o) = field.radius(o) strictly covers the whole
+///    void left by the pair, including its parts on the domain border (eq. 2b): a maximal
+///    input stays maximal and a conflict-free one stays conflict-free;
+///  - the output lies in the closed domain and has no more points than the input; input
+///    samples whose power cell is empty (hidden, redundant) are dropped;
+///  - the output lists the surviving input samples in their input order, then the new points
+///    in the order they were made; the same input, field and options give the same output.
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
                          const SiftOptions& options = {}, SiftStats* stats = nullptr);
 

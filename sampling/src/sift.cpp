@@ -1,0 +1,636 @@
+// Sifting (paper section 4) on a CGAL regular triangulation (weights r^2). The only
+// translation unit of sift that sees CGAL.
+//
+// How a pair (p, q) is judged, exactly. Let N be the vertices adjacent to p or q. Removing a
+// vertex hands its power cell to its neighbours only, so after removing p and q every point of
+// R = cell(p) ∪ cell(q) belongs to the power cell of some k in N, and is uncovered iff no disk
+// of N covers it (points outside R keep their owner, which covered them). Hence the void is
+//   V = ∪_{c in {p,q}} ∪_{k in N} (P_ck \ D_k),  P_ck = cell(c) ∩ {x : k is x's nearest of N},
+// a union of convex polygons minus one disk each. D_o ⊇ V iff D_o contains the boundary of
+// every piece: the polygon vertices outside D_k, the crossings of the polygon with the circle
+// of k, and the point of that circle farthest from o when it lies in the polygon (|x - o| is
+// unimodal along a circle, so elsewhere the arcs' maxima are crossings). These are the
+// "corners" of the paper made exact for rings and border voids: a void that touches the
+// rectangle gets its corners from cell polygons clipped to the rectangle.
+// A replacement o must lie in V (then |x_i - o| >= r_i for every remaining sample, eq. 2a)
+// and cover all of the above (eq. 2b); both are checked for every candidate.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/spatial_sort.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <string>
+
+#include "stipple/sampling/random.hpp"
+#include "stipple/sampling/sift.hpp"
+
+namespace stipple {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
+struct VertexInfo {
+  std::uint32_t index = kNoIndex;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel,
+                                                      CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using Fb = CGAL::Regular_triangulation_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Rt = CGAL::Regular_triangulation_2<Kernel, Tds>;
+using Vh = Rt::Vertex_handle;
+using WeightedPoint = Kernel::Weighted_point_2;
+using BarePoint = Kernel::Point_2;
+
+// Relative safety margins: the exact checks in tests run in floating point too, so a
+// candidate is accepted only with a little room on each side of every inequality.
+constexpr double kCoverMargin = 1e-9;     // |c - o|^2 < r_o^2 (1 - margin)
+constexpr double kConflictMargin = 1e-9;  // |x_i - o|^2 >= r_i^2 (1 + margin)
+constexpr double kInsideTolerance = 1e-9;  // relative, for point-in-polygon of arc points
+
+constexpr int kMaxLevels = 14;           // squares of side bbox / 2^14 are "tiny": give up
+constexpr std::size_t kMaxSquares = 4096;
+constexpr int kMaxSlackCandidates = 4;
+
+struct Vec {
+  double x = 0, y = 0;
+};
+
+// A disk in coordinates relative to the pair's midpoint; pw = |x|^2 - r^2 (power of origin).
+struct LocalDisk {
+  double x, y, r2, pw;
+  std::uint32_t index;
+};
+
+// A piece of the void whose circle reaches inside its polygon: kept for the arc test.
+struct ArcPiece {
+  std::uint32_t begin, end;  // its polygon in arc_polygons_
+  double kx, ky, r;
+};
+
+struct Square {
+  double x0, y0;
+};
+
+struct PairKey {
+  std::uint32_t u, v;
+  double key;
+};
+
+double cross(const Vec& o, const Vec& a, const Vec& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+class Sifter {
+ public:
+  Sifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
+      : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
+    const RadiusRange global = field.global_range();
+    constant_radius_ = global.min == global.max ? global.max : 0;
+    samples_.assign(input.begin(), input.end());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const Sample& s = samples_[i];
+      if (!(std::isfinite(s.r) && s.r > 0)) {
+        throw InvalidArgument("sift: sample " + std::to_string(i) +
+                              " has a radius that is not finite and > 0");
+      }
+      if (!(std::isfinite(s.x) && std::isfinite(s.y) && domain_.contains(s.x, s.y))) {
+        throw InvalidArgument("sift: sample " + std::to_string(i) + " lies outside the domain");
+      }
+    }
+    if (samples_.size() >= kNoIndex / 2) throw InvalidArgument("sift: too many samples");
+  }
+
+  std::vector<Sample> run(SiftStats& stats) {
+    stats = {};
+    stats.points_in = samples_.size();
+    build();
+    stats.hidden_dropped = hidden_dropped_;
+    std::vector<std::uint8_t> dirty(samples_.size(), 1);
+    std::vector<PairKey> pairs;
+    double reported = 0;
+    while (true) {
+      collect_pairs(dirty, pairs);
+      if (pairs.empty()) break;
+      ++stats.passes;
+      order_pairs(pairs, stats.passes);
+      std::fill(dirty.begin(), dirty.end(), 0);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const PairKey& pair = pairs[i];
+        if (!alive_[pair.u] || !alive_[pair.v]) continue;
+        ++stats.pairs_tried;
+        if (try_pair(pair.u, pair.v, dirty)) ++stats.pairs_replaced;
+        if (options_.progress && (i & 4095) == 0) {
+          // Passes shrink geometrically; the first is most of the work.
+          const double pass_fraction = double(i) / double(pairs.size());
+          const double f = 1.0 - (1.0 - pass_fraction) / double(stats.passes * stats.passes);
+          reported = std::max(reported, std::min(0.99, f));
+          options_.progress(reported);
+        }
+      }
+      dirty.resize(samples_.size(), 0);
+    }
+    stats.hidden_dropped = hidden_dropped_;
+    if (options_.validate_triangulation) stats.triangulation_valid = rt_.is_valid();
+    std::vector<Sample> out;
+    out.reserve(rt_.number_of_vertices());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  // --- the triangulation --------------------------------------------------------------------
+
+  void build() {
+    const std::size_t n = samples_.size();
+    alive_.assign(n, 0);
+    handles_.assign(n, Vh());
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    auto point_of = [this](std::uint32_t i) { return BarePoint(samples_[i].x, samples_[i].y); };
+    using Map = boost::function_property_map<decltype(point_of), std::uint32_t, BarePoint>;
+    CGAL::spatial_sort(order.begin(), order.end(),
+                       CGAL::Spatial_sort_traits_adapter_2<Kernel, Map>(Map(point_of)));
+    Rt::Face_handle hint;
+    for (std::uint32_t i : order) {
+      const Sample& s = samples_[i];
+      Vh v = rt_.insert(WeightedPoint(BarePoint(s.x, s.y), s.r * s.r), hint);
+      if (v == Vh()) continue;
+      if (v->info().index != kNoIndex) {
+        // The very same weighted point again: the second copy is redundant.
+        ++hidden_dropped_;
+        continue;
+      }
+      v->info().index = i;
+      handles_[i] = v;
+      alive_[i] = 1;
+      hint = v->face();
+    }
+    drop_hidden();
+  }
+
+  // A hidden vertex (empty power cell) covers nothing that others do not cover more strongly;
+  // dropping it keeps the sample maximal and conflict-free, and keeps every void local.
+  void drop_hidden() {
+    while (rt_.number_of_hidden_vertices() > 0) {
+      Vh v = rt_.hidden_vertices_begin();
+      const std::uint32_t i = v->info().index;
+      rt_.remove(v);
+      if (i != kNoIndex) {
+        alive_[i] = 0;
+        handles_[i] = Vh();
+      }
+      ++hidden_dropped_;
+    }
+  }
+
+  bool overlap(std::uint32_t a, std::uint32_t b) const {
+    const Sample& s = samples_[a];
+    const Sample& t = samples_[b];
+    const double dx = s.x - t.x, dy = s.y - t.y, rr = s.r + t.r;
+    return dx * dx + dy * dy < rr * rr;
+  }
+
+  // Pairs of neighbours (adjacent, disks overlap) with at least one dirty end.
+  void collect_pairs(const std::vector<std::uint8_t>& dirty, std::vector<PairKey>& pairs) {
+    pairs.clear();
+    if (rt_.dimension() < 2) {
+      // Degenerate (fewer than three points or all collinear): every overlapping pair.
+      std::vector<std::uint32_t> live;
+      for (std::uint32_t i = 0; i < samples_.size(); ++i) {
+        if (alive_[i]) live.push_back(i);
+      }
+      for (std::size_t a = 0; a < live.size(); ++a) {
+        for (std::size_t b = a + 1; b < live.size(); ++b) {
+          if ((dirty[live[a]] || dirty[live[b]]) && overlap(live[a], live[b])) {
+            pairs.push_back({live[a], live[b], 0});
+          }
+        }
+      }
+      return;
+    }
+    for (std::uint32_t u = 0; u < samples_.size(); ++u) {
+      if (!alive_[u] || !dirty[u]) continue;
+      Rt::Vertex_circulator c = rt_.incident_vertices(handles_[u]), end = c;
+      do {
+        if (!rt_.is_infinite(c)) {
+          const std::uint32_t v = c->info().index;
+          if ((!dirty[v] || u < v) && overlap(u, v)) pairs.push_back({std::min(u, v), std::max(u, v), 0});
+        }
+      } while (++c != end);
+    }
+  }
+
+  void order_pairs(std::vector<PairKey>& pairs, std::size_t pass) {
+    auto by_key = [](const PairKey& a, const PairKey& b) {
+      if (a.key != b.key) return a.key < b.key;
+      if (a.u != b.u) return a.u < b.u;
+      return a.v < b.v;
+    };
+    switch (options_.order) {
+      case PairOrder::shortest_first:
+        for (PairKey& p : pairs) {
+          const double dx = samples_[p.u].x - samples_[p.v].x;
+          const double dy = samples_[p.u].y - samples_[p.v].y;
+          p.key = dx * dx + dy * dy;
+        }
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        break;
+      case PairOrder::sweep:
+        for (PairKey& p : pairs) {
+          p.key = samples_[p.u].x + samples_[p.v].x;
+        }
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        break;
+      case PairOrder::random: {
+        // Sorted first, so that the permutation does not depend on the triangulation's
+        // internal order.
+        for (PairKey& p : pairs) p.key = 0;
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        Rng shuffle = Rng::derive(options_.seed, 1000 + pass);
+        for (std::size_t i = pairs.size(); i > 1; --i) {
+          std::swap(pairs[i - 1], pairs[shuffle.below(i)]);
+        }
+        break;
+      }
+    }
+  }
+
+  // --- one pair --------------------------------------------------------------------------------
+
+  // Clips the convex polygon `poly` to {x : a.x * x.x + a.y * x.y <= b}.
+  void clip(std::vector<Vec>& poly, double ax, double ay, double b) {
+    const std::size_t m = poly.size();
+    side_.resize(m);
+    bool any_out = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      side_[i] = ax * poly[i].x + ay * poly[i].y - b;
+      any_out |= side_[i] > 0;
+    }
+    if (!any_out) return;
+    clip_out_.clear();
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t j = i + 1 == m ? 0 : i + 1;
+      const double si = side_[i], sj = side_[j];
+      if (si <= 0) clip_out_.push_back(poly[i]);
+      if ((si <= 0) != (sj <= 0)) {
+        const double t = si / (si - sj);
+        clip_out_.push_back({poly[i].x + t * (poly[j].x - poly[i].x),
+                             poly[i].y + t * (poly[j].y - poly[i].y)});
+      }
+    }
+    poly.swap(clip_out_);
+    if (poly.size() < 3) poly.clear();
+  }
+
+  // Keeps the part of `poly` where disk `k` is nearest in power distance among `others`.
+  void clip_to_power_cell(std::vector<Vec>& poly, const LocalDisk& k) {
+    for (const LocalDisk& j : near_) {
+      if (j.index == k.index) continue;
+      clip(poly, 2 * (j.x - k.x), 2 * (j.y - k.y), j.pw - k.pw);
+      if (poly.empty()) return;
+    }
+  }
+
+  static bool inside_convex(const std::vector<Vec>& poly, std::size_t begin, std::size_t end,
+                            const Vec& p, double tolerance) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t j = i + 1 == end ? begin : i + 1;
+      const Vec& a = poly[i];
+      const Vec& b = poly[j];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      const double c = ex * (p.y - a.y) - ey * (p.x - a.x);
+      if (c < -tolerance * std::sqrt(ex * ex + ey * ey)) return false;
+    }
+    return true;
+  }
+
+  LocalDisk local_disk(std::uint32_t i) const {
+    const Sample& s = samples_[i];
+    const double x = s.x - origin_.x, y = s.y - origin_.y, r2 = s.r * s.r;
+    return {x, y, r2, x * x + y * y - r2, i};
+  }
+
+  // The power cell of `c` (among c's candidate neighbours) clipped to the domain and to the
+  // bounding box of c's disk (the void inside the cell lies in the disk).
+  void owner_cell(const LocalDisk& c, const LocalDisk& other, std::vector<Vec>& poly) {
+    const double r = std::sqrt(c.r2);
+    const double x0 = std::max(-origin_.x, c.x - r), x1 = std::min(domain_.width - origin_.x, c.x + r);
+    const double y0 = std::max(-origin_.y, c.y - r), y1 = std::min(domain_.height - origin_.y, c.y + r);
+    poly.clear();
+    if (!(x0 < x1 && y0 < y1)) return;
+    poly.push_back({x0, y0});
+    poly.push_back({x1, y0});
+    poly.push_back({x1, y1});
+    poly.push_back({x0, y1});
+    clip(poly, 2 * (other.x - c.x), 2 * (other.y - c.y), other.pw - c.pw);
+    for (const LocalDisk& j : near_) {
+      if (poly.empty()) return;
+      clip(poly, 2 * (j.x - c.x), 2 * (j.y - c.y), j.pw - c.pw);
+    }
+  }
+
+  void add_corner(double x, double y) {
+    corners_.push_back({x, y});
+    box_x0_ = std::min(box_x0_, x);
+    box_x1_ = std::max(box_x1_, x);
+    box_y0_ = std::min(box_y0_, y);
+    box_y1_ = std::max(box_y1_, y);
+  }
+
+  // Adds the corners and arc pieces of P \ D_k for P = piece_.
+  void add_void_piece(const LocalDisk& k) {
+    const std::size_t m = piece_.size();
+    bool any_out = false;
+    for (const Vec& v : piece_) {
+      const double dx = v.x - k.x, dy = v.y - k.y;
+      if (dx * dx + dy * dy >= k.r2) {
+        any_out = true;
+        add_corner(v.x, v.y);
+      }
+    }
+    if (!any_out) return;  // P lies inside D_k: no void here
+    bool crosses = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec& a = piece_[i];
+      const Vec& b = piece_[i + 1 == m ? 0 : i + 1];
+      const double dx = b.x - a.x, dy = b.y - a.y;
+      const double ax = a.x - k.x, ay = a.y - k.y;
+      const double qa = dx * dx + dy * dy;
+      if (qa == 0) continue;
+      const double qb = 2 * (dx * ax + dy * ay);
+      const double qc = ax * ax + ay * ay - k.r2;
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc < 0) continue;
+      const double sq = std::sqrt(disc);
+      // Numerically stable roots of qa t^2 + qb t + qc.
+      const double qq = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+      double roots[2] = {qq / qa, qq != 0 ? qc / qq : qq / qa};
+      for (double t : roots) {
+        if (t >= 0 && t <= 1) {
+          crosses = true;
+          add_corner(a.x + t * dx, a.y + t * dy);
+        }
+      }
+    }
+    const double r = std::sqrt(k.r2);
+    const Vec center{k.x, k.y};
+    if (!crosses && !inside_convex(piece_, 0, m, center, 0)) return;  // circle misses P
+    // The circle's axis extremes inside P are void points too (and bound V's box).
+    const Vec extremes[4] = {{k.x + r, k.y}, {k.x - r, k.y}, {k.x, k.y + r}, {k.x, k.y - r}};
+    for (const Vec& e : extremes) {
+      if (inside_convex(piece_, 0, m, e, 0)) add_corner(e.x, e.y);
+    }
+    const std::uint32_t begin = static_cast<std::uint32_t>(arc_polygons_.size());
+    arc_polygons_.insert(arc_polygons_.end(), piece_.begin(), piece_.end());
+    arcs_.push_back({begin, static_cast<std::uint32_t>(arc_polygons_.size()), k.x, k.y, r});
+  }
+
+  // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
+  void corner_hull() {
+    hull_.assign(corners_.begin(), corners_.end());
+    std::sort(hull_.begin(), hull_.end(),
+              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    const std::size_t n = hull_.size();
+    if (n < 3) return;
+    hull_out_.resize(2 * n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
+      hull_out_[k++] = hull_[i];
+    }
+    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
+      hull_out_[k++] = hull_[i - 1];
+    }
+    hull_out_.resize(k > 1 ? k - 1 : k);
+    hull_.swap(hull_out_);
+  }
+
+  // Candidate o (global coordinates); returns the slack (> 0) when valid, else a value <= 0.
+  double judge(double ox, double oy) {
+    if (!domain_.contains(ox, oy)) return 0;
+    const Vec o{ox - origin_.x, oy - origin_.y};
+    if (!inside_convex(cell_p_, 0, cell_p_.size(), o, 0) &&
+        !inside_convex(cell_q_, 0, cell_q_.size(), o, 0)) {
+      return 0;
+    }
+    for (const LocalDisk& k : near_) {
+      const double dx = o.x - k.x, dy = o.y - k.y;
+      if (dx * dx + dy * dy < k.r2 * (1 + kConflictMargin)) return 0;
+    }
+    const double r = constant_radius_ > 0 ? constant_radius_ : field_.radius(ox, oy);
+    const double limit = r * r * (1 - kCoverMargin);
+    double worst = 0;
+    for (const Vec& c : corners_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      worst = std::max(worst, dx * dx + dy * dy);
+      if (worst >= limit) return 0;
+    }
+    for (const ArcPiece& arc : arcs_) {
+      const double dx = arc.kx - o.x, dy = arc.ky - o.y;
+      const double d = std::sqrt(dx * dx + dy * dy);
+      const Vec far{arc.kx + arc.r * dx / d, arc.ky + arc.r * dy / d};
+      // Tolerant inside test: checking a point slightly outside only over-constrains.
+      if (inside_convex(arc_polygons_, arc.begin, arc.end, far,
+                        kInsideTolerance * (arc.r + std::abs(arc.kx) + std::abs(arc.ky)))) {
+        const double fx = far.x - o.x, fy = far.y - o.y;
+        worst = std::max(worst, fx * fx + fy * fy);
+        if (worst >= limit) return 0;
+      }
+    }
+    return limit - worst;
+  }
+
+  bool square_survives(double x0, double y0, double side) {
+    const double x1 = x0 + side, y1 = y0 + side;
+    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
+    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+    for (const LocalDisk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < k.r2) return false;  // inside a neighbour's disk
+    }
+    double rmax = constant_radius_;
+    if (rmax == 0) {
+      const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
+                        std::min(y1, domain_.height)};
+      rmax = field_.radius_range(clamped).max;
+    }
+    const double r2 = rmax * rmax;
+    for (const Vec& c : hull_) {
+      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
+      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
+      if (dx * dx + dy * dy >= r2) return false;  // no disk from here reaches this corner
+    }
+    return true;
+  }
+
+  // Flat-quadtree search for o inside the corners' box. Returns false when none was found.
+  bool resample(Vec& found) {
+    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
+    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
+    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
+    squares_.clear();
+    squares_.push_back({gx0, gy0});
+    int valid = 0;
+    double best_slack = 0;
+    for (int level = 0; level <= kMaxLevels; ++level) {
+      std::size_t kept = 0;
+      for (const Square& s : squares_) {
+        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
+      }
+      squares_.resize(kept);
+      if (kept == 0) return false;
+      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
+      for (std::size_t d = 0; d < darts; ++d) {
+        const Square& s = squares_[rng_.below(kept)];
+        const double ox = s.x0 + side * rng_.uniform();
+        const double oy = s.y0 + side * rng_.uniform();
+        const double slack = judge(ox, oy);
+        if (slack <= 0) continue;
+        if (options_.placement == Placement::uniform) {
+          found = {ox, oy};
+          return true;
+        }
+        if (slack > best_slack) {
+          best_slack = slack;
+          found = {ox, oy};
+        }
+        if (++valid == kMaxSlackCandidates) return true;
+      }
+      if (valid > 0) return true;
+      if (kept * 4 > kMaxSquares) return false;
+      side *= 0.5;
+      children_.clear();
+      for (const Square& s : squares_) {
+        children_.push_back({s.x0, s.y0});
+        children_.push_back({s.x0 + side, s.y0});
+        children_.push_back({s.x0, s.y0 + side});
+        children_.push_back({s.x0 + side, s.y0 + side});
+      }
+      squares_.swap(children_);
+    }
+    return false;
+  }
+
+  void gather_neighbours(std::uint32_t p, std::uint32_t q) {
+    near_.clear();
+    auto add = [&](std::uint32_t i) {
+      if (i == p || i == q) return;
+      for (const LocalDisk& d : near_) {
+        if (d.index == i) return;
+      }
+      near_.push_back(local_disk(i));
+    };
+    if (rt_.dimension() < 2) {
+      for (std::uint32_t i = 0; i < samples_.size(); ++i) {
+        if (alive_[i]) add(i);
+      }
+      return;
+    }
+    for (std::uint32_t c : {p, q}) {
+      Rt::Vertex_circulator v = rt_.incident_vertices(handles_[c]), end = v;
+      do {
+        if (!rt_.is_infinite(v)) add(v->info().index);
+      } while (++v != end);
+    }
+  }
+
+  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
+    const Sample& sp = samples_[p];
+    const Sample& sq = samples_[q];
+    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    gather_neighbours(p, q);
+    const LocalDisk dp = local_disk(p), dq = local_disk(q);
+    owner_cell(dp, dq, cell_p_);
+    owner_cell(dq, dp, cell_q_);
+    corners_.clear();
+    arcs_.clear();
+    arc_polygons_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    for (const std::vector<Vec>* cell : {&cell_p_, &cell_q_}) {
+      if (cell->empty()) continue;
+      if (near_.empty()) {
+        for (const Vec& v : *cell) add_corner(v.x, v.y);
+        continue;
+      }
+      for (const LocalDisk& k : near_) {
+        piece_.assign(cell->begin(), cell->end());
+        clip_to_power_cell(piece_, k);
+        if (!piece_.empty()) add_void_piece(k);
+      }
+    }
+    Vec o{};
+    bool replace_by_nothing = corners_.empty();  // the pair covers nothing alone
+    if (!replace_by_nothing) {
+      corner_hull();
+      if (!resample(o)) return false;
+    }
+    // Accept: retriangulate locally (CGAL removes and inserts; both stay within the void).
+    rt_.remove(handles_[p]);
+    rt_.remove(handles_[q]);
+    alive_[p] = alive_[q] = 0;
+    handles_[p] = handles_[q] = Vh();
+    for (const LocalDisk& k : near_) dirty[k.index] = 1;
+    Rt::Face_handle hint;
+    if (!near_.empty()) hint = handles_[near_.front().index]->face();
+    if (!replace_by_nothing) {
+      const double r = constant_radius_ > 0 ? constant_radius_ : field_.radius(o.x, o.y);
+      const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
+      samples_.push_back({o.x, o.y, r});
+      Vh v = rt_.insert(WeightedPoint(BarePoint(o.x, o.y), r * r),
+                        rt_.dimension() >= 2 ? hint : Rt::Face_handle());
+      v->info().index = index;
+      handles_.push_back(v);
+      alive_.push_back(1);
+      dirty.push_back(1);
+      drop_hidden();
+    }
+    return true;
+  }
+
+  const SizingField& field_;
+  const SiftOptions& options_;
+  Domain domain_;
+  Rng rng_;
+  double constant_radius_ = 0;  // > 0 when the field is constant: saves the field calls
+  std::vector<Sample> samples_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<Vh> handles_;
+  Rt rt_;
+  std::size_t hidden_dropped_ = 0;
+
+  // Scratch of one pair, reused so that a pair allocates nothing once warm.
+  Vec origin_;
+  std::vector<LocalDisk> near_;
+  std::vector<Vec> cell_p_, cell_q_, piece_, clip_out_, corners_, hull_, hull_out_;
+  std::vector<double> side_;
+  std::vector<Vec> arc_polygons_;
+  std::vector<ArcPiece> arcs_;
+  std::vector<Square> squares_, children_;
+  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
+};
+
+}  // namespace
+
+std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
+                         const SiftOptions& options, SiftStats* stats) {
+  SiftStats local;
+  Sifter sifter(samples, field, options);
+  std::vector<Sample> out = sifter.run(stats ? *stats : local);
+  return out;
+}
+
+}  // namespace stipple
