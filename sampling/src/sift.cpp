@@ -125,7 +125,11 @@ class Sifter {
         const PairKey& pair = pairs[i];
         if (!alive_[pair.u] || !alive_[pair.v]) continue;
         ++stats.pairs_tried;
-        if (try_pair(pair.u, pair.v, dirty)) ++stats.pairs_replaced;
+        switch (try_pair(pair.u, pair.v, dirty)) {
+          case Outcome::kept: break;
+          case Outcome::replaced: ++stats.pairs_replaced; break;
+          case Outcome::removed: ++stats.pairs_removed; break;
+        }
         if (options_.progress && (i & 4095) == 0) {
           // Passes shrink geometrically; the first is most of the work.
           const double pass_fraction = double(i) / double(pairs.size());
@@ -547,7 +551,9 @@ class Sifter {
     }
   }
 
-  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
+  enum class Outcome { kept, replaced, removed };
+
+  Outcome try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -576,7 +582,7 @@ class Sifter {
     bool replace_by_nothing = corners_.empty();  // the pair covers nothing alone
     if (!replace_by_nothing) {
       corner_hull();
-      if (!resample(o)) return false;
+      if (!resample(o)) return Outcome::kept;
     }
     // Accept: retriangulate locally (CGAL removes and inserts; both stay within the void).
     rt_.remove(handles_[p]);
@@ -598,7 +604,7 @@ class Sifter {
       dirty.push_back(1);
       drop_hidden();
     }
-    return true;
+    return replace_by_nothing ? Outcome::removed : Outcome::replaced;
   }
 
   const SizingField& field_;

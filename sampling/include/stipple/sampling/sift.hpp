@@ -42,6 +42,7 @@ struct SiftStats {
   std::size_t pairs_tried = 0;
   std::size_t pairs_replaced = 0;
   std::size_t hidden_dropped = 0;  // redundant samples (empty power cell) dropped outright
+  std::size_t pairs_removed = 0;   // pairs whose void was empty: removed, nothing inserted
   std::size_t passes = 0;
   bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
 };
