@@ -12,6 +12,7 @@
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "sizing_args.hpp"
+#include "stipple/sampling/delaunay_refinement.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 #include "stipple/sampling/sift.hpp"
 
@@ -23,6 +24,7 @@ struct SampleArgs {
   SizingArgs sizing;
   std::uint64_t seed = 1;
   std::string output;
+  std::string method = "mps";
   bool sift = false;
   double max_points = 50e6;
   bool quiet = false;
@@ -68,9 +70,24 @@ int run_sample(const SampleArgs& args, CLI::App& sub) {
     throw CommandError(exit_usage, message);
   }
 
+  if (args.method != "mps" && !args.sizing.image.empty()) {
+    throw CommandError(exit_usage, "--method " + args.method +
+                                       " refines a constant radius: use --width, --height "
+                                       "and --radius (only mps samples --sizing)");
+  }
+
   const auto start = std::chrono::steady_clock::now();
   progress.stage("sampling");
-  std::vector<Sample> samples = maximal_poisson_disk_sample(*field, mps);
+  std::vector<Sample> samples;
+  if (args.method == "mps") {
+    samples = maximal_poisson_disk_sample(*field, mps);
+  } else {
+    DelaunayRefinementOptions refinement;
+    refinement.off_centers = args.method == "odr";
+    refinement.seed = args.seed;
+    refinement.progress = progress.callback();
+    samples = delaunay_refinement_sample({args.width, args.height}, args.radius, refinement);
+  }
   const double sample_seconds = seconds_since(start);
   const std::size_t sampled = samples.size();
 
@@ -90,7 +107,8 @@ int run_sample(const SampleArgs& args, CLI::App& sub) {
   progress.finish();
 
   if (!args.quiet) {
-    std::printf("sampled %zu points in %.3f s (%.0f points/s)\n", sampled, sample_seconds,
+    std::printf("sampled %zu points (%s) in %.3f s (%.0f points/s)\n", sampled,
+                args.method.c_str(), sample_seconds,
                 sampled / std::max(sample_seconds, 1e-9));
     if (args.sift) {
       std::printf("sifted %zu -> %zu points (%.1f%% fewer), %zu pairs tried, %.3f s\n", sampled,
@@ -113,6 +131,10 @@ const CommandRegistration registration{Command{
       sub.add_option("--seed", args->seed, "Random seed (same seed, same points)");
       sub.add_option("-o,--output", args->output, "Points file to write (CSV x,y,r)")
           ->required();
+      sub.add_option("--method", args->method,
+                     "mps (maximal Poisson disks), dr (Delaunay refinement, circumcenters) or "
+                     "odr (off-centers); dr and odr take a constant radius")
+          ->check(CLI::IsMember({"mps", "dr", "odr"}));
       sub.add_flag("--sift", args->sift, "Sift the sample before writing it");
       sub.add_option("--max-points", args->max_points,
                      "Refuse requests estimated above this many points (default 5e7)");
