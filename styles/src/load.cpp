@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <system_error>
+
 #include <toml++/toml.h>
 
 #include "bundled.hpp"
@@ -33,10 +34,6 @@ struct Location {
 
 [[noreturn]] void fail(Kind kind, const Location& where, std::string message) {
   throw StyleError(kind, where.file, where.line, where.column, std::move(message));
-}
-
-Location location_of(const toml::source_region& region, const std::string& file) {
-  return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
 }
 
 // A value as the user wrote it, before it is checked against the key's type.
@@ -123,9 +120,9 @@ std::string_view type_wanted(FieldKind kind) {
 }
 
 [[noreturn]] void wrong_type(const Value& value, std::string_view key, FieldKind kind) {
-  fail(Kind::wrong_type, value.where,
-       std::string(key) + " must be " + std::string(type_wanted(kind)) + ", not " +
-           value.type_name);
+  fail(
+      Kind::wrong_type, value.where,
+      std::string(key) + " must be " + std::string(type_wanted(kind)) + ", not " + value.type_name);
 }
 
 // --- typed readers, each with the range check of its key ----------------------------------
@@ -299,8 +296,10 @@ constexpr RadiusMode radius_modes[] = {RadiusMode::absolute, RadiusMode::relativ
 constexpr DotShape dot_shapes[] = {DotShape::circle, DotShape::square};
 constexpr SvgMode svg_modes[] = {SvgMode::circles, SvgMode::strokes};
 
-// Captureless lambdas, so the table is plain data built once.
-#define STIPPLE_SET [](Style & s, const Value& v, std::string_view k)
+// Captureless lambdas, so the table is plain data built once. One entry per key, kept compact
+// by hand so the whole schema reads as a table.
+// clang-format off
+#define STIPPLE_SET [](Style& s, const Value& v, std::string_view k)
 #define STIPPLE_GET [](const Style& s) -> std::string
 
 const std::vector<Field>& fields() {
@@ -412,6 +411,7 @@ const std::vector<Field>& fields() {
 
 #undef STIPPLE_SET
 #undef STIPPLE_GET
+// clang-format on
 
 const Field* find_field(std::string_view key) {
   for (const Field& field : fields()) {
@@ -490,8 +490,8 @@ class Layer {
               "dots.radius must be in (0, 4] when dots.radius_mode is relative, got " +
                   plain_number(style.dots.radius));
     }
-    for (const auto& [key, length] : {std::pair{"page.width", style.page.width},
-                                      std::pair{"page.height", style.page.height}}) {
+    for (const auto& [key, length] :
+         {std::pair{"page.width", style.page.width}, std::pair{"page.height", style.page.height}}) {
       if (length && !(2 * style.page.margin < *length)) {
         fail_at({"page.margin", key},
                 std::string("page.margin (") + plain_number(style.page.margin) +
@@ -544,6 +544,136 @@ Value value_of(const toml::node& node, const Location& where) {
   return value;
 }
 
+// --- guarding toml++ ----------------------------------------------------------------------
+
+// toml++ 3.3 (Debian 12) reaches TOML_UNREACHABLE, i.e. undefined behaviour, when it asks
+// whether some non-ASCII characters are whitespace (upstream issues #190 and #295; found here
+// by tests/styles/loader_fuzzer.cpp, kept in tests/styles/regressions/). Which characters it
+// asks about depends on its error paths, so the only safe input is pure ASCII: this rewrites
+// the document so toml++ never sees a non-ASCII byte, and maps toml++'s positions back.
+//  - in "basic" strings, a non-ASCII character becomes its \uXXXX escape (same value);
+//  - in comments, it becomes '?' (comments carry no value);
+//  - anywhere else TOML forbids it, except in 'literal' strings, which have no escapes: both
+//    are rejected with their position.
+class AsciiDocument {
+ public:
+  AsciiDocument(std::string_view text, const std::string& file) : file_(file) {
+    enum class State { outside, comment, basic, literal, multi_basic, multi_literal };
+    State state = State::outside;
+    bool escaped = false;  // the previous character was a backslash in a basic string
+    int line = 1, column = 0;
+    auto reject = [&](const std::string& why) { fail(Kind::syntax, {file, line, column}, why); };
+    auto at = [&](std::size_t k, std::string_view s) { return text.substr(k, s.size()) == s; };
+    escapes_.emplace_back();
+    std::size_t line_start = 0;                                   // in text_
+    std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a byte order mark
+    for (std::size_t length = 1; i < text.size(); i += length) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      ++column;
+      length = 1;
+      if (c >= 0x80) {
+        length = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+        if (length == 0 || !valid_utf8(text.substr(i, length))) reject("invalid UTF-8 sequence");
+        std::uint32_t code = c & (0x7f >> length);
+        for (std::size_t k = 1; k < length; ++k) code = (code << 6) | (text[i + k] & 0x3f);
+        if (state == State::outside) reject("non-ASCII character outside a string or comment");
+        if (state == State::literal || state == State::multi_literal) {
+          reject(
+              "non-ASCII character in a 'literal' string: use a \"basic\" string (toml++ 3.3 "
+              "cannot read it safely)");
+        }
+        if (state == State::comment) {
+          text_ += '?';
+          continue;
+        }
+        if (escaped) reject("a backslash cannot escape a non-ASCII character");
+        char escape[12];
+        std::snprintf(escape, sizeof escape, code > 0xffff ? "\\U%08x" : "\\u%04x", code);
+        const int begin = static_cast<int>(text_.size() - line_start) + 1;
+        text_ += escape;
+        escapes_.back().push_back({begin, static_cast<int>(text_.size() - line_start) + 1, column});
+        continue;
+      }
+      text_ += static_cast<char>(c);
+      if (c == '\n') {
+        ++line, column = 0, escaped = false;
+        line_start = text_.size();
+        escapes_.emplace_back();
+        if (state == State::comment || state == State::basic || state == State::literal) {
+          state = State::outside;  // a single-line string cannot go on; toml++ reports that
+        }
+        continue;
+      }
+      if (escaped) {
+        escaped = false;
+        continue;
+      }
+      switch (state) {
+        case State::outside:
+          if (c == '#') {
+            state = State::comment;
+          } else if (at(i, "\"\"\"") || at(i, "'''")) {
+            state = c == '"' ? State::multi_basic : State::multi_literal;
+            text_.append(2, static_cast<char>(c)), length = 3, column += 2;
+          } else if (c == '"') {
+            state = State::basic;
+          } else if (c == '\'') {
+            state = State::literal;
+          }
+          break;
+        case State::comment:
+          break;
+        case State::basic:
+        case State::multi_basic:
+          if (c == '\\') {
+            escaped = true;  // a line-ending backslash escapes the newline: harmless here
+          } else if (state == State::basic && c == '"') {
+            state = State::outside;
+          } else if (state == State::multi_basic && at(i, "\"\"\"")) {
+            state = State::outside;  // extra quotes after """ are read as outside: all ASCII
+            text_.append(2, '"'), length = 3, column += 2;
+          }
+          break;
+        case State::literal:
+          if (c == '\'') state = State::outside;
+          break;
+        case State::multi_literal:
+          if (at(i, "'''")) {
+            state = State::outside;
+            text_.append(2, '\''), length = 3, column += 2;
+          }
+          break;
+      }
+    }
+  }
+
+  const std::string& text() const { return text_; }
+
+  Location locate(const toml::source_region& region) const {
+    const int line = static_cast<int>(region.begin.line);
+    int column = static_cast<int>(region.begin.column);
+    if (line >= 1 && static_cast<std::size_t>(line) <= escapes_.size()) {
+      int removed = 0;
+      for (const Escape& e : escapes_[static_cast<std::size_t>(line - 1)]) {
+        if (column < e.begin) break;
+        if (column < e.end) return {file_, line, e.original};
+        removed += e.end - e.begin - 1;
+      }
+      column -= removed;
+    }
+    return {file_, line, column};
+  }
+
+ private:
+  struct Escape {
+    int begin, end;  // columns [begin, end) of the escape in text_
+    int original;    // the character's column in the user's text
+  };
+  std::string file_;
+  std::string text_;
+  std::vector<std::vector<Escape>> escapes_;  // per line
+};
+
 // --- files and inheritance ----------------------------------------------------------------
 
 const BundledPreset* find_bundled(std::string_view name) {
@@ -577,8 +707,8 @@ class Loader {
           if (d < closest_distance) closest = p.name, closest_distance = d;
         }
         message += closest.empty() ? "" : " (did you mean '" + std::string(closest) + "'?)";
-        message += "; bundled styles: " + bundled_names() +
-                   "; a file needs a '/' or a .toml ending";
+        message +=
+            "; bundled styles: " + bundled_names() + "; a file needs a '/' or a .toml ending";
         fail(Kind::not_found, where ? *where : Location{}, message);
       }
       return load_text(preset->source, std::string(preset->file), {},
@@ -623,17 +753,18 @@ class Loader {
     }
     chain_.emplace_back(identity, file);
 
+    const AsciiDocument ascii(text, file);
     toml::table document;
     try {
-      document = toml::parse(text, std::string_view(file));
+      document = toml::parse(ascii.text(), std::string_view(file));
     } catch (const toml::parse_error& e) {
-      fail(Kind::syntax, location_of(e.source(), file), std::string(e.description()));
+      fail(Kind::syntax, ascii.locate(e.source()), std::string(e.description()));
     }
 
     Style style;
     std::string inherits;
     if (const toml::node* node = document.get("inherits")) {
-      const Value value = value_of(*node, location_of(node->source(), file));
+      const Value value = value_of(*node, ascii.locate(node->source()));
       inherits = read_string(value, "inherits");
       if (inherits.empty() || !valid_utf8(inherits) || inherits.find('\0') != std::string::npos) {
         fail(Kind::out_of_range, value.where, "inherits must name a style or a file");
@@ -647,7 +778,7 @@ class Loader {
     style.description.clear();
     style.inherits = inherits;
 
-    apply_document(style, document, file);
+    apply_document(style, document, file, ascii);
     chain_.pop_back();
     return style;
   }
@@ -660,12 +791,13 @@ class Loader {
     bool is_section_value;  // a top-level key that should have been a table
   };
 
-  static void apply_document(Style& style, const toml::table& document, const std::string& file) {
+  static void apply_document(Style& style, const toml::table& document, const std::string& file,
+                             const AsciiDocument& ascii) {
     // toml++ tables iterate by key; apply in file order so the first mistake is reported.
     std::vector<Item> items;
     for (const auto& [key, node] : document) {
       const std::string name(key.str());
-      const Location key_at = location_of(key.source(), file);
+      const Location key_at = ascii.locate(key.source());
       if (name == "inherits") continue;
       if (is_section(name)) {
         const toml::table* section = node.as_table();
@@ -674,7 +806,7 @@ class Loader {
           continue;
         }
         for (const auto& [sub_key, sub_node] : *section) {
-          items.push_back({location_of(sub_key.source(), file), name + "." + std::string(sub_key.str()),
+          items.push_back({ascii.locate(sub_key.source()), name + "." + std::string(sub_key.str()),
                            &sub_node, false});
         }
       } else {
@@ -687,7 +819,7 @@ class Loader {
 
     Layer layer(file);
     for (const Item& item : items) {
-      Location value_at = location_of(item.node->source(), file);
+      Location value_at = ascii.locate(item.node->source());
       if (value_at.line == 0) value_at = item.key_at;
       if (item.is_section_value) {
         fail(Kind::wrong_type, value_at,
@@ -709,9 +841,15 @@ class Loader {
 std::optional<Value> parse_toml_value(std::string_view text, const Location& where) {
   if (text.empty() || text.find_first_of("\r\n") != std::string_view::npos) return std::nullopt;
   const std::string document = "v = " + std::string(text);
+  std::optional<AsciiDocument> ascii;
+  try {
+    ascii.emplace(document, "--set");
+  } catch (const StyleError&) {
+    return std::nullopt;  // then it is bare text, which the key's own check judges
+  }
   toml::table table;
   try {
-    table = toml::parse(std::string_view(document), std::string_view("--set"));
+    table = toml::parse(std::string_view(ascii->text()), std::string_view("--set"));
   } catch (const toml::parse_error&) {
     return std::nullopt;
   }
@@ -821,7 +959,8 @@ std::string to_toml(const Style& style, const TomlOptions& options) {
   for (const Field& field : fields()) {
     const auto dot = field.key.find('.');
     const std::string field_section(dot == std::string_view::npos ? "" : field.key.substr(0, dot));
-    const std::string_view name = dot == std::string_view::npos ? field.key : field.key.substr(dot + 1);
+    const std::string_view name =
+        dot == std::string_view::npos ? field.key : field.key.substr(dot + 1);
     if (field_section != section) {
       section = field_section;
       out += "\n[" + section + "]\n";

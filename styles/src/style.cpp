@@ -66,8 +66,7 @@ std::string format_color(const Color& color) {
   if (color.a == 255) {
     std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", color.r, color.g, color.b);
   } else {
-    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x%02x", color.r, color.g, color.b,
-                  color.a);
+    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x%02x", color.r, color.g, color.b, color.a);
   }
   return buffer;
 }

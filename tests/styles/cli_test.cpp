@@ -58,8 +58,8 @@ TEST(StylesCommand, ShowAppliesOverridesAndReadsFilesFromAnyFolder) {
 }
 
 TEST(StylesCommand, BundledPresetsDoNotDependOnTheWorkingFolder) {
-  const auto result = test::run_command("cd / && '" + std::string(STIPPLE_BINARY) +
-                                        "' styles show plotter");
+  const auto result =
+      test::run_command("cd / && '" + std::string(STIPPLE_BINARY) + "' styles show plotter");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(result.output, to_toml(load_style("plotter")));
 }

@@ -57,7 +57,21 @@ TEST(Errors, MalformedToml) {
            // An unquoted color starts a comment: the value is missing.
            Case{"[dots]\ncolor = #ff0000\n", Kind::syntax,
                 "t.toml:2:9: Error while parsing key-value pair: expected value, saw '#'"},
-           Case{"\xff\xfe = 1\n", Kind::syntax, "t.toml:1:1: Encountered invalid utf-8 sequence"},
+           Case{"\xff\xfe = 1\n", Kind::syntax, "t.toml:1:1: invalid UTF-8 sequence"},
+           Case{"# caf\xc3\xa9\n\x80 = 1\n", Kind::syntax, "t.toml:2:1: invalid UTF-8 sequence"},
+           // toml++ 3.3 has undefined behaviour on non-ASCII text outside basic strings and
+           // comments; the loader rejects it first.
+           Case{"[dots]\nradius = 1 \xc3\xa9\n", Kind::syntax,
+                "t.toml:2:12: non-ASCII character outside a string or comment"},
+           Case{"name = 'caf\xc3\xa9'\n", Kind::syntax,
+                "t.toml:1:12: non-ASCII character in a 'literal' string: use a \"basic\" string "
+                "(toml++ 3.3 cannot read it safely)"},
+           Case{"name = \"\\\xc3\xa9\"\n", Kind::syntax,
+                "t.toml:1:10: a backslash cannot escape a non-ASCII character"},
+           // Columns after non-ASCII text count characters, as the user sees them.
+           Case{"name = \"\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\" x\n", Kind::syntax,
+                "t.toml:1:14: Error while parsing key-value pair: expected a comment or "
+                "whitespace, saw 'x'"},
        }) {
     expect_error(c);
   }
@@ -120,7 +134,8 @@ TEST(Errors, OutOfRangeAtTheValue) {
                 "black, white, gray, red, green, blue or transparent), got \"#ff\""},
            Case{"[page]\nwidth = \"big\"\n", Kind::out_of_range,
                 "t.toml:2:9: page.width must be a number or \"auto\", got \"big\""},
-           Case{"name = \"\"\n", Kind::out_of_range, "t.toml:1:8: name must have 1 to 64 bytes, got 0"},
+           Case{"name = \"\"\n", Kind::out_of_range,
+                "t.toml:1:8: name must have 1 to 64 bytes, got 0"},
            Case{"description = \"two\\nlines\"\n", Kind::out_of_range,
                 "t.toml:1:15: description must be one line without control characters"},
            Case{"[density]\nunit = \"in\"\n", Kind::out_of_range,
@@ -180,6 +195,18 @@ TEST(Errors, SetUsesItsPseudoFileTheAssignmentAndTheValueColumn) {
                    Kind::out_of_range,
                    "--set:3:18: tone.black_point (0.6) must be below tone.white_point (0.5)");
   expect_set_error({"name=\xff"}, Kind::out_of_range, "--set:1:6: name is not valid UTF-8");
+}
+
+TEST(Errors, NonAsciiInStringsAndCommentsIsFine) {
+  // Including right after a line-ending backslash, which toml++ 3.3 alone cannot read (#190).
+  const Style style = load_style_text(
+      "# caf\xc3\xa9\nname = \"caf\xc3\xa9 \xf0\x9f\x98\x80\"\ndescription = \"\"\"\\\n  "
+      "\xc2\xa7 x\"\"\"\n",
+      "t.toml");
+  EXPECT_EQ(style.name, "caf\xc3\xa9 \xf0\x9f\x98\x80");
+  EXPECT_EQ(style.description, "\xc2\xa7 x");
+  EXPECT_EQ(load_style_text(to_toml(style), "t.toml"), style);
+  EXPECT_EQ(load_style_text("\xef\xbb\xbfname = \"bom\"\n", "t.toml").name, "bom");
 }
 
 TEST(Errors, WhatIsFileLineColumnMessage) {

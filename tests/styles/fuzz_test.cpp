@@ -16,17 +16,87 @@ namespace stipple::styles {
 namespace {
 
 // Tokens that reach deeper than random bytes: TOML syntax, edge values, every enum name.
-const std::vector<std::string> tokens = {
-    "[", "]", "[[", "]]", "=", "\"", "'", "\"\"\"", "'''", "#", ".", ",", "{", "}", "\n", "\\",
-    "\\u0000", "\\uD800", "\r\n", "\t", " ", "0", "-0", "+1", "-1", "1e400", "-1e400", "1e-400",
-    "nan", "-nan", "inf", "-inf", "0x7f", "0o7", "0b1", "1_0", "9223372036854775807",
-    "-9223372036854775808", "9223372036854775808", "1979-05-27", "07:32:00",
-    "1979-05-27T07:32:00Z", "true", "false", "\"auto\"", "auto", "\"#ff0000\"", "\"#fff\"",
-    "\"#ff000080\"", "\"transparent\"", "\"circle\"", "\"square\"", "\"strokes\"", "\"relative\"",
-    "\"mm\"", "\"in\"", "\"px\"", "\"paper\"", "\"fine\"", "\"fuzz.toml\"", "\"./fuzz.toml\"",
-    "inherits", "name", "description", "tone", "dots", "edges", "page", "svg", "sampling",
-    "radius", "margin", "width", "black_point", "white_point", "[1, 2]", "{ a = 1 }", "\xff",
-    "\xc3\xa9", "\xe2\x82", "\xf0\x9f\x98\x80"};
+const std::vector<std::string> tokens = {"[",
+                                         "]",
+                                         "[[",
+                                         "]]",
+                                         "=",
+                                         "\"",
+                                         "'",
+                                         "\"\"\"",
+                                         "'''",
+                                         "#",
+                                         ".",
+                                         ",",
+                                         "{",
+                                         "}",
+                                         "\n",
+                                         "\\",
+                                         "\\u0000",
+                                         "\\uD800",
+                                         "\r\n",
+                                         "\t",
+                                         " ",
+                                         "0",
+                                         "-0",
+                                         "+1",
+                                         "-1",
+                                         "1e400",
+                                         "-1e400",
+                                         "1e-400",
+                                         "nan",
+                                         "-nan",
+                                         "inf",
+                                         "-inf",
+                                         "0x7f",
+                                         "0o7",
+                                         "0b1",
+                                         "1_0",
+                                         "9223372036854775807",
+                                         "-9223372036854775808",
+                                         "9223372036854775808",
+                                         "1979-05-27",
+                                         "07:32:00",
+                                         "1979-05-27T07:32:00Z",
+                                         "true",
+                                         "false",
+                                         "\"auto\"",
+                                         "auto",
+                                         "\"#ff0000\"",
+                                         "\"#fff\"",
+                                         "\"#ff000080\"",
+                                         "\"transparent\"",
+                                         "\"circle\"",
+                                         "\"square\"",
+                                         "\"strokes\"",
+                                         "\"relative\"",
+                                         "\"mm\"",
+                                         "\"in\"",
+                                         "\"px\"",
+                                         "\"paper\"",
+                                         "\"fine\"",
+                                         "\"fuzz.toml\"",
+                                         "\"./fuzz.toml\"",
+                                         "inherits",
+                                         "name",
+                                         "description",
+                                         "tone",
+                                         "dots",
+                                         "edges",
+                                         "page",
+                                         "svg",
+                                         "sampling",
+                                         "radius",
+                                         "margin",
+                                         "width",
+                                         "black_point",
+                                         "white_point",
+                                         "[1, 2]",
+                                         "{ a = 1 }",
+                                         "\xff",
+                                         "\xc3\xa9",
+                                         "\xe2\x82",
+                                         "\xf0\x9f\x98\x80"};
 
 std::string random_token(std::mt19937_64& rng) {
   return tokens[std::uniform_int_distribution<std::size_t>(0, tokens.size() - 1)(rng)];
@@ -91,7 +161,8 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
         auto lines = split_lines(text);
         std::string& line = lines[pick(lines.size() - 1)];
         const auto equals = line.find('=');
-        if (equals != std::string::npos) line = line.substr(0, equals + 1) + " " + random_token(rng);
+        if (equals != std::string::npos)
+          line = line.substr(0, equals + 1) + " " + random_token(rng);
         text = join_lines(lines);
         break;
       }
@@ -148,13 +219,11 @@ Outcome check_input(const std::string& text, const std::filesystem::path& folder
     if (error.file() == "fuzz.toml" && positioned &&
         (error.line() < 1 || error.column() < 1 ||
          static_cast<std::size_t>(error.line()) > line_count(text))) {
-      ADD_FAILURE() << "bad position in \"" << error.what() << "\" for \"" << escaped(text)
-                    << "\"";
+      ADD_FAILURE() << "bad position in \"" << error.what() << "\" for \"" << escaped(text) << "\"";
       return Outcome::broken;
     }
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw " << e.what() << " (not a StyleError) for \"" << escaped(text)
-                  << "\"";
+    ADD_FAILURE() << "threw " << e.what() << " (not a StyleError) for \"" << escaped(text) << "\"";
     return Outcome::broken;
   }
   return Outcome::rejected;
@@ -166,6 +235,10 @@ TEST(Fuzz, MutatedPresetsLoadOrFailCleanly) {
   std::vector<std::string> seeds;
   for (const auto& preset : bundled_presets()) seeds.emplace_back(preset.source);
   seeds.push_back(to_toml(load_style("plotter"), {.standalone = false, .comments = true}));
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(STIPPLE_STYLES_TEST_DIR) + "/regressions")) {
+    seeds.push_back(test::read_file(entry.path()));
+  }
   int loaded = 0, failures = 0;
   constexpr int per_seed = 4000;
   for (const std::string& seed : seeds) {

@@ -62,17 +62,14 @@ TEST(Inheritance, CycleIsAnErrorAtTheInheritsValue) {
   const std::string b = (data_dir / "cycle_b.toml").string();
   const StyleError error = error_of([&] { load_style(a); });
   EXPECT_EQ(error.kind(), StyleError::Kind::inheritance);
-  EXPECT_EQ(std::string(error.what()),
-            b + ":2:12: inheritance cycle: " + a + " -> " + b + " -> " + data_dir.string() +
-                "/./cycle_a.toml");
+  EXPECT_EQ(std::string(error.what()), b + ":2:12: inheritance cycle: " + a + " -> " + b + " -> " +
+                                           data_dir.string() + "/./cycle_a.toml");
 }
 
 TEST(Inheritance, SelfInheritanceIsACycle) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "stipple-self-test";
   std::filesystem::create_directories(dir);
-  {
-    std::ofstream(dir / "self.toml") << "inherits = \"self.toml\"\n";
-  }
+  { std::ofstream(dir / "self.toml") << "inherits = \"self.toml\"\n"; }
   const StyleError error = error_of([&] { load_style_file(dir / "self.toml"); });
   std::filesystem::remove_all(dir);
   EXPECT_EQ(error.kind(), StyleError::Kind::inheritance);
@@ -82,17 +79,17 @@ TEST(Inheritance, SelfInheritanceIsACycle) {
 
 TEST(Inheritance, ErrorInTheParentNamesTheParentFile) {
   const StyleError error = error_of([] { load_style((data_dir / "bad_parent.toml").string()); });
-  EXPECT_EQ(std::string(error.what()),
-            (data_dir / "wrong_type.toml").string() +
-                ":2:10: dots.radius must be a number, not a string");
+  EXPECT_EQ(std::string(error.what()), (data_dir / "wrong_type.toml").string() +
+                                           ":2:10: dots.radius must be a number, not a string");
 }
 
 TEST(Inheritance, UnknownParentIsAnErrorAtTheInheritsValue) {
   const StyleError error = error_of([] { load_style_text("\ninherits = \"papr\"\n", "x.toml"); });
   EXPECT_EQ(error.kind(), StyleError::Kind::not_found);
-  EXPECT_EQ(std::string(error.what()).rfind("x.toml:2:12: unknown style 'papr' (did you mean "
-                                            "'paper'?); bundled styles: bold, ",
-                                            0),
+  EXPECT_EQ(std::string(error.what())
+                .rfind("x.toml:2:12: unknown style 'papr' (did you mean "
+                       "'paper'?); bundled styles: bold, ",
+                       0),
             0u)
       << error.what();
 }

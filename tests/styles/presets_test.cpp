@@ -132,8 +132,8 @@ TEST(Colors, ParseAndFormat) {
   EXPECT_EQ(parse_color("#ff800080"), (Color{255, 128, 0, 128}));
   EXPECT_EQ(parse_color("transparent"), (Color{0, 0, 0, 0}));
   EXPECT_EQ(parse_color("white"), (Color{255, 255, 255, 255}));
-  for (const char* bad : {"", "#", "#ff", "#ff80", "#ff800", "#gg0000", "ff0000", "#ff0000ff0",
-                          "Black", "#ff 000"}) {
+  for (const char* bad :
+       {"", "#", "#ff", "#ff80", "#ff800", "#gg0000", "ff0000", "#ff0000ff0", "Black", "#ff 000"}) {
     EXPECT_FALSE(parse_color(bad)) << bad;
   }
   EXPECT_EQ(format_color({255, 128, 0, 255}), "#ff8000");

@@ -23,12 +23,9 @@ const std::filesystem::path regressions =
     std::filesystem::path(STIPPLE_STYLES_TEST_DIR) / "regressions";
 
 const std::map<std::string, StyleError::Kind> kinds = {
-    {"syntax", StyleError::Kind::syntax},
-    {"unknown_key", StyleError::Kind::unknown_key},
-    {"wrong_type", StyleError::Kind::wrong_type},
-    {"out_of_range", StyleError::Kind::out_of_range},
-    {"not_found", StyleError::Kind::not_found},
-    {"inheritance", StyleError::Kind::inheritance},
+    {"syntax", StyleError::Kind::syntax},         {"unknown_key", StyleError::Kind::unknown_key},
+    {"wrong_type", StyleError::Kind::wrong_type}, {"out_of_range", StyleError::Kind::out_of_range},
+    {"not_found", StyleError::Kind::not_found},   {"inheritance", StyleError::Kind::inheritance},
 };
 
 struct Expectation {

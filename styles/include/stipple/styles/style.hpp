@@ -88,7 +88,7 @@ struct Edges {
   double sensitivity = 0.5;  // [0, 1]: 0 keeps only the strongest edges, 1 keeps the faintest
   double width = 1.0;        // (0, 1000], stroke width in density.unit
   Color color{0, 0, 0, 255};
-  double min_length = 8.0;   // [0, 1e6], shorter polylines are dropped; density.unit
+  double min_length = 8.0;  // [0, 1e6], shorter polylines are dropped; density.unit
   friend bool operator==(const Edges&, const Edges&) = default;
 };
 
@@ -109,8 +109,8 @@ struct Page {
 };
 
 struct Sampling {
-  bool sift = true;         // remove points with the Sifted Disks resampling
-  std::uint64_t seed = 1;   // [0, 2^63 - 1] (a TOML integer): the only source of randomness
+  bool sift = true;        // remove points with the Sifted Disks resampling
+  std::uint64_t seed = 1;  // [0, 2^63 - 1] (a TOML integer): the only source of randomness
   friend bool operator==(const Sampling&, const Sampling&) = default;
 };
 
