@@ -406,8 +406,18 @@ PointSetAnalysis analyze_point_set(std::span<const Sample> samples, const Domain
     a.orientation_chi_square = a.orientation_p_value = nan;
   }
 
-  if (options.spectrum)
-    a.spectrum = point_set_spectrum(samples, domain, options.spectrum_max_frequency);
+  if (options.spectrum) {
+    if (options.spectrum_interior_only && interior_area > 0 && b > 0) {
+      std::vector<Sample> inner;
+      inner.reserve(interior_points);
+      for (std::size_t i = 0; i < samples.size(); ++i)
+        if (interior[i]) inner.push_back({samples[i].x - b, samples[i].y - b, samples[i].r});
+      a.spectrum = point_set_spectrum(inner, {domain.width - 2 * b, domain.height - 2 * b},
+                                      options.spectrum_max_frequency);
+    } else {
+      a.spectrum = point_set_spectrum(samples, domain, options.spectrum_max_frequency);
+    }
+  }
   return a;
 }
 

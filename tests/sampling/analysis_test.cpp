@@ -178,6 +178,27 @@ TEST(Analysis, MpsAgreesWithTheExactChecks) {
   EXPECT_LT(a.min_separation, 1.0);
 }
 
+TEST(Spectrum, InteriorOnlyLeavesTheBorderBandOut) {
+  // MPS is denser along the sides; over the whole domain that band is low-frequency energy.
+  const Domain d{60, 60};
+  MpsOptions mps;
+  mps.seed = 8;
+  const auto samples = maximal_poisson_disk_sample(ConstantSizing(d, 1.0), mps);
+  AnalysisOptions options;
+  const SpectrumFigures inner = analyze_point_set(samples, d, options).spectrum;
+  options.spectrum_interior_only = false;
+  const SpectrumFigures whole = analyze_point_set(samples, d, options).spectrum;
+  auto low = [](const SpectrumFigures& s) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t b = 0; (b + 1) * s.radial_bin_width < 0.4 * s.principal_frequency; ++b)
+      if (std::isfinite(s.radial_power[b])) sum += s.radial_power[b], ++n;
+    return sum / n;
+  };
+  EXPECT_LT(low(inner), 0.1);  // MPS: about 0.07 here (the floor of a saturated packing)
+  EXPECT_LT(low(inner), 0.85 * low(whole));  // about 0.74; the noise of the mean is ~0.003
+}
+
 TEST(Analysis, ChiSquarePValues) {
   EXPECT_NEAR(regularized_gamma_q(1, 2.5), std::exp(-2.5), 1e-13);
   EXPECT_NEAR(regularized_gamma_q(0.5, 0.3), std::erfc(std::sqrt(0.3)), 1e-13);

@@ -25,6 +25,12 @@ struct AnalysisOptions {
   double aspect_bin = 0.02;       // Voronoi aspect ratio histogram over [1, 3]
   int orientation_bins = 18;      // edge directions over [0, 180) degrees
   bool spectrum = true;
+  /// The spectrum of the interior points only, over the interior box as the torus (default), or
+  /// of every point over the domain. Every maximal sample is denser along the sides (the border
+  /// must be covered too); over the whole domain that band adds low-frequency energy (MPS of
+  /// 60 r x 60 r: 0.09 instead of 0.07 below 0.4 principal frequencies), which is not the
+  /// blue-noise property the paper's PSA figures measure.
+  bool spectrum_interior_only = true;
   /// Frequencies up to this many principal frequencies are computed (the grid grows with its
   /// square times N).
   double spectrum_max_frequency = 2.5;
@@ -103,7 +109,7 @@ struct PointSetAnalysis {
   int orientation_dof = 0;
   double orientation_p_value = 0;
 
-  SpectrumFigures spectrum;
+  SpectrumFigures spectrum;  // see AnalysisOptions::spectrum_interior_only
 };
 
 /// Analyzes `samples` over `domain`. Empty sets give zero counts and NaN extremes.
@@ -112,7 +118,7 @@ struct PointSetAnalysis {
 PointSetAnalysis analyze_point_set(std::span<const Sample> samples, const Domain& domain,
                                    const AnalysisOptions& options = {});
 
-/// Only the spectrum part (for a tile, or for tests).
+/// Only the spectrum part, of every sample over `domain` as the torus.
 SpectrumFigures point_set_spectrum(std::span<const Sample> samples, const Domain& domain,
                                    double max_frequency_over_principal);
 
