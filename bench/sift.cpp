@@ -1,0 +1,298 @@
+// Figures of sifting (paper section 5): interior density before and after, the reduction on
+// the paper's stippling field of camera.png, speed against MPS generation, linearity from
+// 100k to 4M points, peak bytes per point, and the pair-order / placement table with spectra.
+// Usage: bench_sift [density|camera|speed|table]... [--quick]   (no section: all of them)
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "memory_counter.hpp"
+#include "stipple/sampling/maximal_poisson_disk_sample.hpp"
+#include "stipple/sampling/sift.hpp"
+#if __has_include("stipple/sizing/stippling_sizing.hpp")
+#include "stipple/sizing/gray_image.hpp"
+#include "stipple/sizing/stippling_sizing.hpp"
+#define STIPPLE_BENCH_HAS_SIZING 1
+#endif
+
+using namespace stipple;
+
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// N r^2 / area over the interior, `margin` away from the border (the border has its own
+// density: voids there are cut by the rectangle).
+double interior_density(const std::vector<Sample>& s, Domain d, double r, double margin) {
+  std::size_t n = 0;
+  for (const Sample& p : s) {
+    n += p.x > margin && p.y > margin && p.x < d.width - margin && p.y < d.height - margin;
+  }
+  return double(n) * r * r / ((d.width - 2 * margin) * (d.height - 2 * margin));
+}
+
+void density(bool quick) {
+  std::printf("== constant r: interior density N r^2 / area (margin 4r) ==\n");
+  const double side = quick ? 150 : 400, r = 1;
+  ConstantSizing field(Domain{side, side}, r);
+  std::printf("%6s %9s %9s %9s %9s %9s\n", "seed", "N mps", "N sifted", "rho mps", "rho sift",
+              "fewer");
+  double sum_before = 0, sum_after = 0;
+  const int seeds = 3;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    MpsOptions mps;
+    mps.seed = seed;
+    const auto in = maximal_poisson_disk_sample(field, mps);
+    SiftOptions options;
+    options.seed = seed;
+    const auto out = sift(in, field, options);
+    const double b = interior_density(in, field.domain(), r, 4);
+    const double a = interior_density(out, field.domain(), r, 4);
+    sum_before += b;
+    sum_after += a;
+    std::printf("%6d %9zu %9zu %9.4f %9.4f %8.1f%%\n", seed, in.size(), out.size(), b, a,
+                100 * (1 - a / b));
+  }
+  std::printf("mean: rho %.4f -> %.4f, %.1f%% fewer interior points (paper: 0.70 -> 0.51, 27%%;"
+              " limit 0.385)\n\n",
+              sum_before / seeds, sum_after / seeds, 100 * (1 - sum_after / sum_before));
+}
+
+void camera() {
+#if STIPPLE_BENCH_HAS_SIZING
+  std::printf("== camera.png, r = sqrt(2) (1 + 9 g^2) (paper: 16%% fewer) ==\n");
+  const std::string path = std::string(STIPPLE_SHARED_DIR) + "/images/camera.png";
+  const sizing::GrayImage image = sizing::load_gray_image(path);
+  const GridSizing field = sizing::stippling_sizing_field(image, std::sqrt(2.0), 9);
+  double t0 = now_seconds();
+  const auto in = maximal_poisson_disk_sample(field, {});
+  const double t_mps = now_seconds() - t0;
+  SiftStats stats;
+  t0 = now_seconds();
+  const auto out = sift(in, field, {}, &stats);
+  const double t_sift = now_seconds() - t0;
+  std::printf("%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes; "
+              "MPS %.2f s, sift %.2f s\n\n",
+              image.width, image.height, in.size(), out.size(),
+              100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried,
+              stats.passes, t_mps, t_sift);
+#else
+  std::printf("== camera.png: skipped (stipple::sizing not built) ==\n\n");
+#endif
+}
+
+void speed(bool quick) {
+  std::printf("== speed (constant r = 1, one thread) ==\n");
+  std::printf("%9s %9s %9s %9s %12s %10s %10s %10s\n", "N", "MPS s", "sift s", "sift/MPS",
+              "sift pts/s", "us/point", "bytes/pt", "fewer");
+  const std::vector<double> sizes =
+      quick ? std::vector<double>{1e5, 4e5} : std::vector<double>{1e5, 1e6, 4e6};
+  for (double n : sizes) {
+    const double side = std::sqrt(n / 0.7);
+    ConstantSizing field(Domain{side, side}, 1);
+    double t0 = now_seconds();
+    auto in = maximal_poisson_disk_sample(field, {});
+    const double t_mps = now_seconds() - t0;
+    const std::size_t base = bench::reset_peak();
+    t0 = now_seconds();
+    SiftStats stats;
+    const auto out = sift(in, field, {}, &stats);
+    const double t_sift = now_seconds() - t0;
+    // Peak while sifting, beyond the input already held, less the output that is returned.
+    const double bytes = double(bench::peak_bytes.load() - base) / double(in.size());
+    std::printf("%9zu %9.2f %9.2f %9.2f %12.0f %10.3f %10.0f %9.1f%%\n", in.size(), t_mps, t_sift,
+                t_sift / t_mps, double(in.size()) / t_sift, 1e6 * t_sift / double(in.size()),
+                bytes, 100.0 * (1 - double(out.size()) / double(in.size())));
+  }
+  std::printf("\n");
+}
+
+// The periodogram P(f) = |sum exp(-2 pi i f.x)|^2 / N of the points in a window of side L,
+// at f = k / L for integer k in [-K, K]^2, summarised: the low-frequency energy (mean P for
+// 0 < |f| < 0.35 / r: blue noise has almost none), the radial peak, and the anisotropy (the
+// spread of P over 36 angle sectors around the peak: rings or spikes of a regular pattern
+// raise it; an isotropic spectrum has about 1/sqrt(samples per sector)).
+struct Spectrum {
+  double low = 0, peak_f = 0, peak = 0, anisotropy = 0, spike = 0;
+};
+
+Spectrum spectrum(const std::vector<Sample>& s, double x0, double y0, double L) {
+  std::vector<Point2> pts;
+  for (const Sample& p : s) {
+    if (p.x >= x0 && p.y >= y0 && p.x < x0 + L && p.y < y0 + L) pts.push_back({p.x - x0, p.y - y0});
+  }
+  const int K = int(std::round(1.6 * L));  // up to 1.6 cycles per r (r = 1)
+  const int M = 2 * K + 1;
+  std::vector<std::complex<double>> sum(std::size_t(M) * (K + 1));  // ky >= 0 (P is symmetric)
+  std::vector<std::complex<double>> ex(M), ey(K + 1);
+  for (const Point2& p : pts) {
+    const std::complex<double> wx = std::polar(1.0, -2 * M_PI * p.x / L);
+    const std::complex<double> wy = std::polar(1.0, -2 * M_PI * p.y / L);
+    ex[K] = 1;
+    for (int k = 1; k <= K; ++k) {
+      ex[K + k] = ex[K + k - 1] * wx;
+      ex[K - k] = std::conj(ex[K + k]);
+    }
+    ey[0] = 1;
+    for (int k = 1; k <= K; ++k) ey[k] = ey[k - 1] * wy;
+    for (int ky = 0; ky <= K; ++ky) {
+      std::complex<double>* row = &sum[std::size_t(ky) * M];
+      for (int kx = 0; kx < M; ++kx) row[kx] += ex[kx] * ey[ky];
+    }
+  }
+  const double n = double(pts.size());
+  const int bins = K;
+  std::vector<double> radial(bins, 0), count(bins, 0);
+  auto power = [&](int kx, int ky) { return std::norm(sum[std::size_t(ky) * M + kx + K]) / n; };
+  Spectrum out;
+  double low_sum = 0, low_n = 0;
+  for (int ky = 0; ky <= K; ++ky) {
+    for (int kx = -K; kx <= K; ++kx) {
+      if (ky == 0 && kx <= 0) continue;
+      const double f = std::hypot(kx, ky) / L;
+      const int b = int(std::hypot(kx, ky));
+      if (b >= bins) continue;
+      radial[b] += power(kx, ky);
+      count[b] += 1;
+      if (f < 0.35) {
+        low_sum += power(kx, ky);
+        low_n += 1;
+      }
+    }
+  }
+  out.low = low_sum / std::max(1.0, low_n);
+  int best = 1;
+  for (int b = 1; b < bins; ++b) {
+    if (count[b] > 0 && radial[b] / count[b] > radial[best] / std::max(1.0, count[best])) best = b;
+  }
+  out.peak_f = best / L;
+  out.peak = radial[best] / std::max(1.0, count[best]);
+  // Anisotropy around the peak: sector means over the annulus |k| in [best - 3, best + 3].
+  const int sectors = 36;
+  std::vector<double> sec(sectors, 0), secn(sectors, 0);
+  double ring_max = 0, ring_sum = 0, ring_n = 0;
+  for (int ky = 0; ky <= K; ++ky) {
+    for (int kx = -K; kx <= K; ++kx) {
+      if (ky == 0 && kx <= 0) continue;
+      const double k = std::hypot(kx, ky);
+      if (k < best - 3 || k > best + 3) continue;
+      const int a = std::min(sectors - 1, int(std::atan2(ky, kx) / M_PI * sectors));
+      sec[a] += power(kx, ky);
+      secn[a] += 1;
+      ring_max = std::max(ring_max, power(kx, ky));
+      ring_sum += power(kx, ky);
+      ring_n += 1;
+    }
+  }
+  double mean = 0, var = 0;
+  for (int a = 0; a < sectors; ++a) mean += sec[a] / secn[a] / sectors;
+  for (int a = 0; a < sectors; ++a) var += std::pow(sec[a] / secn[a] - mean, 2) / sectors;
+  out.anisotropy = std::sqrt(var) / mean;
+  out.spike = ring_max / (ring_sum / ring_n);
+  return out;
+}
+
+void table(bool quick) {
+  std::printf("== pair order x placement (constant r = 1, %s) ==\n",
+              quick ? "80 x 80, 1 seed" : "200 x 200, 3 seeds");
+  const double side = quick ? 80 : 200;
+  const int seeds = quick ? 1 : 3;
+  ConstantSizing field(Domain{side, side}, 1);
+  const double L = quick ? 60 : 100, x0 = (side - L) / 2;
+  std::printf("%-15s %-10s %8s %8s %9s %8s | %8s %7s %7s %7s %7s\n", "order", "placement",
+              "rho", "fewer", "tried", "sift s", "low E", "peak f", "peak", "aniso", "spike");
+  struct Row {
+    const char* name;
+    PairOrder order;
+  };
+  const Row orders[] = {{"random", PairOrder::random},
+                        {"shortest_first", PairOrder::shortest_first},
+                        {"sweep", PairOrder::sweep}};
+  std::vector<std::vector<Sample>> inputs;
+  double rho_in = 0;
+  Spectrum s_in{};
+  for (int seed = 1; seed <= seeds; ++seed) {
+    MpsOptions mps;
+    mps.seed = seed;
+    inputs.push_back(maximal_poisson_disk_sample(field, mps));
+    rho_in += interior_density(inputs.back(), field.domain(), 1, 4) / seeds;
+    const Spectrum s = spectrum(inputs.back(), x0, x0, L);
+    s_in.low += s.low / seeds;
+    s_in.peak_f += s.peak_f / seeds;
+    s_in.peak += s.peak / seeds;
+    s_in.anisotropy += s.anisotropy / seeds;
+    s_in.spike += s.spike / seeds;
+  }
+  std::printf("%-15s %-10s %8.4f %8s %9s %8s | %8.4f %7.3f %7.3f %7.3f %7.2f\n", "(MPS input)",
+              "-", rho_in, "-", "-", "-", s_in.low, s_in.peak_f, s_in.peak, s_in.anisotropy,
+              s_in.spike);
+  for (const Row& row : orders) {
+    for (Placement placement : {Placement::uniform, Placement::max_slack}) {
+      double rho = 0, tried = 0, seconds = 0;
+      Spectrum sp{};
+      for (int seed = 1; seed <= seeds; ++seed) {
+        SiftOptions options;
+        options.seed = seed;
+        options.order = row.order;
+        options.placement = placement;
+        SiftStats stats;
+        const double t0 = now_seconds();
+        const auto out = sift(inputs[seed - 1], field, options, &stats);
+        seconds += (now_seconds() - t0) / seeds;
+        rho += interior_density(out, field.domain(), 1, 4) / seeds;
+        tried += double(stats.pairs_tried) / seeds;
+        const Spectrum s = spectrum(out, x0, x0, L);
+        sp.low += s.low / seeds;
+        sp.peak_f += s.peak_f / seeds;
+        sp.peak += s.peak / seeds;
+        sp.anisotropy += s.anisotropy / seeds;
+        sp.spike += s.spike / seeds;
+      }
+      std::printf("%-15s %-10s %8.4f %7.1f%% %9.0f %8.3f | %8.4f %7.3f %7.3f %7.3f %7.2f\n",
+                  row.name, placement == Placement::uniform ? "uniform" : "max_slack", rho,
+                  100 * (1 - rho / rho_in), tried, seconds, sp.low, sp.peak_f, sp.peak,
+                  sp.anisotropy, sp.spike);
+    }
+  }
+  std::printf("(low E: mean periodogram for |f| < 0.35/r, white noise = 1; aniso: spread of the"
+              " 36 sector means around the peak; spike: max / mean on that ring)\n\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::vector<std::string> sections;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else {
+      sections.push_back(argv[i]);
+    }
+  }
+  if (sections.empty()) sections = {"density", "camera", "speed", "table"};
+  for (const std::string& s : sections) {
+    if (s == "density") {
+      density(quick);
+    } else if (s == "camera") {
+      camera();
+    } else if (s == "speed") {
+      speed(quick);
+    } else if (s == "table") {
+      table(quick);
+    } else {
+      std::fprintf(stderr, "bench_sift: unknown section %s\n", s.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}
