@@ -79,8 +79,8 @@ int run_mesh(const MeshArgs& args) {
     samples = read_points_file(args.input, &domain);
     if (samples.empty()) throw CommandError(exit_input, args.input + ": no points");
     r = samples.front().r;
-    const bool constant = std::all_of(samples.begin(), samples.end(),
-                                      [&](const Sample& s) { return s.r == r; });
+    const bool constant =
+        std::all_of(samples.begin(), samples.end(), [&](const Sample& s) { return s.r == r; });
     if (args.sift && !constant)
       throw CommandError(exit_usage, "--sift of a points file needs one radius for every point");
   } else {
@@ -133,9 +133,8 @@ int run_mesh(const MeshArgs& args) {
   std::printf("radius: %.17g\nborder: %.17g\n", r, after.border);
   if (args.sift) {
     print_quality("unsifted_", before);
-    const double reduction = before.interior.points
-                                 ? 1 - double(after.interior.points) / before.interior.points
-                                 : 0;
+    const double reduction =
+        before.interior.points ? 1 - double(after.interior.points) / before.interior.points : 0;
     std::printf("interior_reduction: %.1f%%\n", 100 * reduction);
   }
   print_quality("", after);

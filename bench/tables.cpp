@@ -37,7 +37,9 @@ struct Config {
 };
 
 enum class Method { mps, dr, odr };
-const char* name(Method m) { return m == Method::mps ? "MPS" : m == Method::dr ? "DR" : "ODR"; }
+const char* name(Method m) {
+  return m == Method::mps ? "MPS" : m == Method::dr ? "DR" : "ODR";
+}
 
 std::vector<Sample> generate(Method m, const Domain& d, double r, std::uint64_t seed,
                              RefinementOrder order = RefinementOrder::fifo) {
@@ -110,11 +112,12 @@ AnalysisOptions quality_options(double r) {
 void table1(const Config& c) {
   const double r = 1;
   const Domain d{c.side, c.side};
-  std::printf("Table 1: interior density N r^2 / area (band 2r excluded), %g r x %g r, %d seeds\n"
-              "(DR and ODR use the fifo queue, so their seeds give the same set: sd 0)\n",
-              c.side, c.side, c.seeds);
-  std::printf("%-6s %8s %8s %8s %8s %8s %7s %8s %16s  %s\n", "set", "paper", "ours", "+-sd",
-              "diff", "rel.", "paper", "whole", "edges/r", "verdict");
+  std::printf(
+      "Table 1: interior density N r^2 / area (band 2r excluded), %g r x %g r, %d seeds\n"
+      "(DR and ODR use the fifo queue, so their seeds give the same set: sd 0)\n",
+      c.side, c.side, c.seeds);
+  std::printf("%-6s %8s %8s %8s %8s %8s %7s %8s %16s  %s\n", "set", "paper", "ours", "+-sd", "diff",
+              "rel.", "paper", "whole", "edges/r", "verdict");
   const double paper_before[] = {0.70, 0.75, 0.64}, paper_after[] = {0.51, 0.57, 0.51};
   const double paper_rel_before[] = {1.82, 1.95, 1.66}, paper_rel_after[] = {1.33, 1.48, 1.33};
   for (int pass = 0; pass < 2; ++pass) {
@@ -134,10 +137,11 @@ void table1(const Config& c) {
       const double paper = pass ? paper_after[i] : paper_before[i];
       const double diff = density.mean() - paper;
       std::printf("%s%-*s %8.2f %8.4f %8.4f %+8.4f %8.3f %7.2f %8.4f   [%.3f, %.3f]  %s\n",
-                  pass ? "s" : "", pass ? 5 : 6, name(m), paper, density.mean(),
-                  density.stddev(), diff, density.mean() / sparsest_maximal_density,
+                  pass ? "s" : "", pass ? 5 : 6, name(m), paper, density.mean(), density.stddev(),
+                  diff, density.mean() / sparsest_maximal_density,
                   pass ? paper_rel_after[i] : paper_rel_before[i], whole.mean(), edge_min.min(),
-                  edge_max.max(), std::abs(diff) <= 0.02 ? "within 0.02" : "differs by more than 0.02");
+                  edge_max.max(),
+                  std::abs(diff) <= 0.02 ? "within 0.02" : "differs by more than 0.02");
     }
   }
   // The limit, measured by the same code on a periodic patch of the lattice.
@@ -149,10 +153,10 @@ void table1(const Config& c) {
       for (int k = 0; k < columns; ++k) lattice.push_back({(k + (j % 2) * 0.5) * a, j * row, r});
     const Domain ld{columns * a, rows * row};
     const PointSetAnalysis la = analyze_point_set(lattice, ld, quality_options(r));
-    std::printf("%-6s %8.3f %8.4f %8s %+8.4f %8.3f %7.2f %8.4f   [%.3f, %.3f]\n", "tri-3r",
-                0.385, la.interior.normalized, "-",
-                la.interior.normalized - sparsest_maximal_density, la.interior.relative, 1.0,
-                la.whole.normalized, la.min_edge_ratio, la.max_edge_ratio);
+    std::printf("%-6s %8.3f %8.4f %8s %+8.4f %8.3f %7.2f %8.4f   [%.3f, %.3f]\n", "tri-3r", 0.385,
+                la.interior.normalized, "-", la.interior.normalized - sparsest_maximal_density,
+                la.interior.relative, 1.0, la.whole.normalized, la.min_edge_ratio,
+                la.max_edge_ratio);
   }
   // DR and ODR densities depend on the refinement order (paper, end of section 5): measure it.
   std::printf("\nDR / ODR interior density by refinement queue order (seed 1; default: fifo)\n");
@@ -177,14 +181,15 @@ void table1(const Config& c) {
       if (std::abs(off) < std::abs(closest[k])) closest[k] = off, closest_order[k] = label;
     }
   }
-  std::printf("closest to the paper: DR %s (%+.4f), ODR %s (%+.4f). The paper does not give its\n"
-              "queue order (\"results are given for the most common settings\").\n",
-              closest_order[0], closest[0], closest_order[1], closest[1]);
+  std::printf(
+      "closest to the paper: DR %s (%+.4f), ODR %s (%+.4f). The paper does not give its\n"
+      "queue order (\"results are given for the most common settings\").\n",
+      closest_order[0], closest[0], closest_order[1], closest[1]);
   // Sifted densities depend on the order the pairs are tried in (ALGORITHM.md): measure it.
   std::printf("\nSifted interior density by sifting pair order (seed 1; default: %s)\n",
-              SiftOptions{}.order == PairOrder::random ? "random"
+              SiftOptions{}.order == PairOrder::random           ? "random"
               : SiftOptions{}.order == PairOrder::shortest_first ? "shortest_first"
-                                                                  : "sweep");
+                                                                 : "sweep");
   std::printf("%-15s %8s %8s %8s\n", "pair order", "sMPS", "sDR", "sODR");
   const std::pair<const char*, PairOrder> pair_orders[] = {
       {"random", PairOrder::random},
@@ -206,9 +211,10 @@ void table2(const Config& c) {
   // band of 2 r holds (28.8 r)^2 * 0.70 / r^2 = 580 MPS points.
   const double r = 1, side = 32.8;
   const Domain d{side, side};
-  std::printf("Table 2: mesh quality, %.1f r square, interior = band of 2r excluded, mean over "
-              "%d seeds (paper in brackets)\n",
-              side, c.seeds);
+  std::printf(
+      "Table 2: mesh quality, %.1f r square, interior = band of 2r excluded, mean over "
+      "%d seeds (paper in brackets)\n",
+      side, c.seeds);
   struct Column {
     const char* label;
     Method m;
@@ -237,8 +243,8 @@ void table2(const Config& c) {
       values[k][5].add(a.max_voronoi_aspect);
     }
   }
-  const char* rows[] = {"interior points", "... reduction %", "min angle", "max angle",
-                        "min Vor ratio", "max Vor ratio"};
+  const char* rows[] = {"interior points", "... reduction %", "min angle",
+                        "max angle",       "min Vor ratio",   "max Vor ratio"};
   const char* formats[] = {"%7.0f", "%7.1f", "%7.2f", "%7.2f", "%7.3f", "%7.3f"};
   std::printf("%-16s", "");
   for (const Column& col : columns) std::printf(" %18s", col.label);
@@ -263,8 +269,8 @@ void table2(const Config& c) {
 
 void timing(const Config& c) {
   std::printf("Figure 9b: time per point, MPS and sifting (r = 1, square sides sqrt(N / 0.7))\n");
-  std::printf("%10s %10s %10s %12s %12s %10s %10s\n", "target N", "MPS N", "sifted N",
-              "MPS s/pt", "sift s/pt", "sift/MPS", "reduction");
+  std::printf("%10s %10s %10s %12s %12s %10s %10s\n", "target N", "MPS N", "sifted N", "MPS s/pt",
+              "sift s/pt", "sift/MPS", "reduction");
   for (double n = 1e4; n <= c.max_points * 1.0001; n *= (n < 1e6 ? std::sqrt(10.0) : 2)) {
     const double side = std::sqrt(n / 0.7);
     const Domain d{side, side};
@@ -297,12 +303,18 @@ int main(int argc, char** argv) {
       }
       return std::atof(argv[++i]);
     };
-    if (a == "--seeds") c.seeds = int(value());
-    else if (a == "--side") c.side = value();
-    else if (a == "--max-points") c.max_points = value();
-    else if (a == "--no-table1") c.table1 = false;
-    else if (a == "--no-table2") c.table2 = false;
-    else if (a == "--no-timing") c.timing = false;
+    if (a == "--seeds")
+      c.seeds = int(value());
+    else if (a == "--side")
+      c.side = value();
+    else if (a == "--max-points")
+      c.max_points = value();
+    else if (a == "--no-table1")
+      c.table1 = false;
+    else if (a == "--no-table2")
+      c.table2 = false;
+    else if (a == "--no-timing")
+      c.timing = false;
     else {
       std::fprintf(stderr,
                    "usage: bench_tables [--seeds N] [--side L] [--max-points N] [--no-table1] "

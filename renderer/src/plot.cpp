@@ -5,9 +5,9 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -72,8 +72,7 @@ void draw_histogram(cairo_t* cr, const Frame& f, const Histogram& h, double x_lo
                     std::max(bar, 1.0), height);
   }
   cairo_fill(cr);
-  axes(cr, f, fixed(x_lo, 1) + unit, fixed(x_hi, 1) + unit,
-       fixed(100.0 * peak / total, 1) + "%");
+  axes(cr, f, fixed(x_lo, 1) + unit, fixed(x_hi, 1) + unit, fixed(100.0 * peak / total, 1) + "%");
 }
 
 void draw_points(cairo_t* cr, const Frame& f, std::span<const Sample> samples,
@@ -93,8 +92,8 @@ void draw_points(cairo_t* cr, const Frame& f, std::span<const Sample> samples,
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   // Dots shrink with the count so that a dense set stays readable.
-  const double dot = std::clamp(0.3 * std::sqrt(f.w * f.h / std::max<std::size_t>(1, samples.size())),
-                                0.4, 3.0);
+  const double dot =
+      std::clamp(0.3 * std::sqrt(f.w * f.h / std::max<std::size_t>(1, samples.size())), 0.4, 3.0);
   cairo_set_source_rgb(cr, 0, 0, 0);
   for (const Sample& s : samples) {
     cairo_new_sub_path(cr);
@@ -139,13 +138,15 @@ void draw_spectrum(cairo_t* cr, const Frame& f, const SpectrumFigures& s) {
 }
 
 void draw_curve(cairo_t* cr, const Frame& f, const SpectrumFigures& s,
-                const std::vector<double>& values, double y_lo, double y_hi,
-                double reference, const std::string& y_label) {
+                const std::vector<double>& values, double y_lo, double y_hi, double reference,
+                const std::string& y_label) {
   if (!s.computed) return missing(cr, f, "spectrum not computed");
   const double bin = s.radial_bin_width / s.principal_frequency;
   const double x_hi = bin * values.size();
   auto px = [&](double x) { return f.x0 + x / x_hi * f.w; };
-  auto py = [&](double y) { return f.y0 + f.h - (std::clamp(y, y_lo, y_hi) - y_lo) / (y_hi - y_lo) * f.h; };
+  auto py = [&](double y) {
+    return f.y0 + f.h - (std::clamp(y, y_lo, y_hi) - y_lo) / (y_hi - y_lo) * f.h;
+  };
   cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
   cairo_move_to(cr, f.x0, py(reference));
   cairo_line_to(cr, f.x0 + f.w, py(reference));
@@ -176,31 +177,39 @@ void write_analysis_plot(std::span<const Sample> samples, const PointSetAnalysis
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, 4 * panel_w, 2 * panel_h);
   cairo_t* cr = cairo_create(surface);
   std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr_guard(cr, cairo_destroy);
-  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(
-      surface, cairo_surface_destroy);
+  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(surface,
+                                                                             cairo_surface_destroy);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_line_width(cr, 1);
 
-  draw_points(cr, panel(cr, 0, 0, std::to_string(a.whole.points) + " points, interior N r²/A " +
-                                      fixed(a.interior.normalized, 3)),
+  draw_points(cr,
+              panel(cr, 0, 0,
+                    std::to_string(a.whole.points) + " points, interior N r²/A " +
+                        fixed(a.interior.normalized, 3)),
               samples, a);
   draw_spectrum(cr, panel(cr, 1, 0, "Periodogram (log)"), a.spectrum);
   const auto& s = a.spectrum;
   double peak = 2;
   for (double v : s.radial_power)
     if (std::isfinite(v)) peak = std::max(peak, std::min(v, 10.0));
-  draw_curve(cr, panel(cr, 2, 0, "Radial power, peak " + fixed(s.peak_power, 2) + " at " +
-                                     fixed(s.peak_frequency, 2) + " fp"),
+  draw_curve(cr,
+             panel(cr, 2, 0,
+                   "Radial power, peak " + fixed(s.peak_power, 2) + " at " +
+                       fixed(s.peak_frequency, 2) + " fp"),
              s, s.radial_power, 0, peak, 1, fixed(peak, 1));
   draw_curve(cr, panel(cr, 3, 0, "Anisotropy (dB)"), s, s.anisotropy_db, -10, 10, 0, "10 dB");
-  draw_histogram(cr, panel(cr, 0, 1, "Delaunay angles, " + fixed(a.min_angle_degrees, 1) + "° to " +
-                                         fixed(a.max_angle_degrees, 1) + "°"),
+  draw_histogram(cr,
+                 panel(cr, 0, 1,
+                       "Delaunay angles, " + fixed(a.min_angle_degrees, 1) + "° to " +
+                           fixed(a.max_angle_degrees, 1) + "°"),
                  a.angles_degrees, 0, 180, "°");
   draw_histogram(cr, panel(cr, 1, 1, "Edge length / r"), a.edge_ratio, 0.8, 2.4, "");
-  draw_histogram(cr, panel(cr, 2, 1, "Voronoi aspect, " + fixed(a.min_voronoi_aspect, 3) + " to " +
-                                         fixed(a.max_voronoi_aspect, 3)),
+  draw_histogram(cr,
+                 panel(cr, 2, 1,
+                       "Voronoi aspect, " + fixed(a.min_voronoi_aspect, 3) + " to " +
+                           fixed(a.max_voronoi_aspect, 3)),
                  a.voronoi_aspect, 1, 2.2, "");
   draw_histogram(cr, panel(cr, 3, 1, "Edge directions, p = " + fixed(a.orientation_p_value, 3)),
                  a.orientation_degrees, 0, 180, "°");

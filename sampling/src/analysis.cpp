@@ -17,7 +17,9 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double pi = std::numbers::pi;
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(Point2 a, Point2 b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 double distance_to_segment(Point2 p, Point2 a, Point2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
@@ -199,8 +201,7 @@ SpectrumFigures point_set_spectrum(std::span<const Sample> samples, const Domain
   s.half_v = std::max(1, static_cast<int>(std::ceil(f_max * domain.height)));
   const Gridding gx(s.half_u), gy(s.half_v);
   if (double(gx.grid) * gy.grid > double(1 << 26))
-    throw InvalidArgument("spectrum: " + std::to_string(gx.grid) + " x " +
-                          std::to_string(gy.grid) +
+    throw InvalidArgument("spectrum: " + std::to_string(gx.grid) + " x " + std::to_string(gy.grid) +
                           " grid is too large; lower the maximum frequency or skip the spectrum");
 
   // Spread every point onto the oversampled grid (rows: y, columns: x).
@@ -347,7 +348,8 @@ PointSetAnalysis analyze_point_set(std::span<const Sample> samples, const Domain
       const double r = std::min({samples[tri[0]].r, samples[tri[1]].r, samples[tri[2]].r});
       empty_circle.add(distance(c, v[tri[0]]) / r);
     }
-    for (int i = 0; i < 3; ++i) farthest[tri[i]] = std::max(farthest[tri[i]], distance(c, v[tri[i]]));
+    for (int i = 0; i < 3; ++i)
+      farthest[tri[i]] = std::max(farthest[tri[i]], distance(c, v[tri[i]]));
     if (interior[tri[0]] && interior[tri[1]] && interior[tri[2]]) {
       ++a.interior_triangles;
       for (int i = 0; i < 3; ++i) {

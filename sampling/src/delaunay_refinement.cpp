@@ -22,7 +22,9 @@ using Point = Kernel::Point_2;
 using VertexHandle = Triangulation::Vertex_handle;
 using FaceHandle = Triangulation::Face_handle;
 
-double squared(double v) { return v * v; }
+double squared(double v) {
+  return v * v;
+}
 
 double squared_distance(const Point& a, const Point& b) {
   return squared(a.x() - b.x()) + squared(a.y() - b.y());
@@ -105,11 +107,21 @@ class Refiner {
     // The queue pops the largest key first.
     double key = 0;
     switch (options_.order) {
-      case RefinementOrder::fifo: key = -double(serial_++); break;
-      case RefinementOrder::lifo: key = double(serial_++); break;
-      case RefinementOrder::largest_first: key = radius2; break;
-      case RefinementOrder::smallest_first: key = -radius2; break;
-      case RefinementOrder::random: key = rng_.uniform(); break;
+      case RefinementOrder::fifo:
+        key = -double(serial_++);
+        break;
+      case RefinementOrder::lifo:
+        key = double(serial_++);
+        break;
+      case RefinementOrder::largest_first:
+        key = radius2;
+        break;
+      case RefinementOrder::smallest_first:
+        key = -radius2;
+        break;
+      case RefinementOrder::random:
+        key = rng_.uniform();
+        break;
     }
     queue_.push({key, rng_.next(), {face->vertex(0), face->vertex(1), face->vertex(2)}});
   }
@@ -132,7 +144,8 @@ class Refiner {
     const Point& p = face->vertex((shortest + 1) % 3)->point();
     const Point& q = face->vertex((shortest + 2) % 3)->point();
     const double mx = 0.5 * (p.x() + q.x()), my = 0.5 * (p.y() + q.y());
-    const double to_center = std::sqrt(squared(circumcenter.x() - mx) + squared(circumcenter.y() - my));
+    const double to_center =
+        std::sqrt(squared(circumcenter.x() - mx) + squared(circumcenter.y() - my));
     const double half_edge2 = 0.25 * shortest2;
     const double rho = (1.0 - 1e-9) * r_;
     if (!(to_center > 0) || half_edge2 >= rho * rho) return circumcenter;
@@ -179,8 +192,8 @@ class Refiner {
 
 std::vector<Sample> delaunay_refinement_sample(const Domain& domain, double r,
                                                const DelaunayRefinementOptions& options) {
-  const bool finite = std::isfinite(domain.width) && std::isfinite(domain.height) &&
-                      std::isfinite(r);
+  const bool finite =
+      std::isfinite(domain.width) && std::isfinite(domain.height) && std::isfinite(r);
   if (!finite || !(domain.width > 0) || !(domain.height > 0) || !(r > 0))
     throw InvalidArgument("Delaunay refinement needs a finite domain and radius > 0");
   if (r > std::min(domain.width, domain.height))

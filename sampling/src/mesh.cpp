@@ -112,9 +112,9 @@ void write_svg(std::ostream& out, const TriangleMesh& mesh, const Domain& domain
   if (!border.empty())
     out << "<path d=\"" << border << "\" fill=\"none\" stroke=\"#bbb\" stroke-width=\"0.6\"/>\n";
   out << "<path d=\"" << interior << "\" fill=\"none\" stroke=\"#1f4e9c\" stroke-width=\"0.8\"/>\n";
-  const double dot = std::max(0.8, std::min(3.0, 0.15 * options.pixels_wide /
-                                                      std::sqrt(std::max<std::size_t>(
-                                                          1, mesh.vertices.size()))));
+  const double dot =
+      std::max(0.8, std::min(3.0, 0.15 * options.pixels_wide /
+                                      std::sqrt(std::max<std::size_t>(1, mesh.vertices.size()))));
   out << "<g fill=\"black\">\n";
   for (const Point2& p : mesh.vertices)
     out << "<circle cx=\"" << px(p.x) << "\" cy=\"" << py(p.y) << "\" r=\"" << exact(dot)

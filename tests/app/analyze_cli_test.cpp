@@ -54,8 +54,7 @@ TEST(AnalyzeCli, LatticeKnownAnswers) {
 TEST(AnalyzeCli, MpsJsonAndPlot) {
   TempDir dir;
   const auto points = (dir / "mps.csv").string();
-  ASSERT_EQ(run_stipple("sample --width 40 --height 30 --radius 1 --seed 4 -q -o '" + points +
-                        "'")
+  ASSERT_EQ(run_stipple("sample --width 40 --height 30 --radius 1 --seed 4 -q -o '" + points + "'")
                 .exit_code,
             0);
   const auto plot = (dir / "plot.png").string();
@@ -74,8 +73,8 @@ TEST(AnalyzeCli, MpsJsonAndPlot) {
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   // MPS is conflict-free and covered: the analysis sees it too.
-  const CommandResult text = run_stipple("analyze '" + points + "' --width 40 --height 30 " +
-                                         "--no-spectrum");
+  const CommandResult text =
+      run_stipple("analyze '" + points + "' --width 40 --height 30 " + "--no-spectrum");
   EXPECT_GE(std::stod(value_of(text.output, "min_separation")), 1.0);
   EXPECT_LT(std::stod(value_of(text.output, "max_empty_circle")), 1.0);
   EXPECT_TRUE(value_of(text.output, "radial_power").empty());
@@ -94,11 +93,11 @@ TEST(AnalyzeCli, Errors) {
                 .exit_code,
             2);
   write_file(dir / "ok.csv", "x,y,r\n0.5,0.5,1\n");
-  EXPECT_EQ(run_stipple("analyze '" + (dir / "ok.csv").string() +
-                        "' --width 1 --height 1 --plot '" + (dir / "no/such/dir.png").string() +
-                        "'")
-                .exit_code,
-            4);
+  EXPECT_EQ(
+      run_stipple("analyze '" + (dir / "ok.csv").string() + "' --width 1 --height 1 --plot '" +
+                  (dir / "no/such/dir.png").string() + "'")
+          .exit_code,
+      4);
 }
 
 }  // namespace

@@ -67,13 +67,13 @@ TEST(MeshCli, MeshesAPointsFile) {
 TEST(MeshCli, Errors) {
   TempDir dir;
   const auto out = (dir / "m.off").string();
-  EXPECT_EQ(run_stipple("mesh --width 5 --height 5 --radius 1 -o '" + (dir / "m.ply").string() +
-                        "'")
-                .exit_code,
-            2);
-  EXPECT_EQ(run_stipple("mesh --width 5 --height 5 --radius 1 --method cvt -o '" + out + "'")
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      run_stipple("mesh --width 5 --height 5 --radius 1 -o '" + (dir / "m.ply").string() + "'")
+          .exit_code,
+      2);
+  EXPECT_EQ(
+      run_stipple("mesh --width 5 --height 5 --radius 1 --method cvt -o '" + out + "'").exit_code,
+      2);
   EXPECT_EQ(run_stipple("mesh --width 5 --height 5 -o '" + out + "'").exit_code, 2);
   write_file(dir / "var.csv", "x,y,r\n1,1,1\n2,2,1.5\n");
   EXPECT_EQ(run_stipple("mesh '" + (dir / "var.csv").string() +

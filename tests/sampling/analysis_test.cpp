@@ -65,8 +65,7 @@ TEST(Analysis, SparsestTriangularLatticeHasRelativeDensityOneAndSixtyDegrees) {
   // Three directions only: maximally non-uniform.
   EXPECT_LT(a.orientation_p_value, 1e-10);
   // Every angle is in the 60-degree bin.
-  EXPECT_EQ(a.angles_degrees.counts[60] + a.angles_degrees.counts[59],
-            3 * a.interior_triangles);
+  EXPECT_EQ(a.angles_degrees.counts[60] + a.angles_degrees.counts[59], 3 * a.interior_triangles);
 }
 
 TEST(Analysis, SquareLatticeHasFortyFiveAndNinetyDegrees) {
@@ -154,7 +153,7 @@ TEST(Analysis, MpsAgreesWithTheExactChecks) {
   ASSERT_TRUE(uncovered_power_vertices(samples, d).covered());
   EXPECT_GE(a.min_separation, 1.0);
   EXPECT_LT(a.max_empty_circle, 1.0);
-  EXPECT_LT(a.max_voronoi_aspect, 2.0);  // farthest vertex < r, closest edge >= r/2
+  EXPECT_LT(a.max_voronoi_aspect, 2.0);         // farthest vertex < r, closest edge >= r/2
   EXPECT_GT(a.min_angle_degrees, 30.0 - 1e-9);  // edges >= r, circumradius < r
   EXPECT_GT(a.interior.normalized, 0.6);
   EXPECT_LT(a.interior.normalized, 0.8);

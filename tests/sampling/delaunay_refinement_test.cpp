@@ -100,9 +100,9 @@ INSTANTIATE_TEST_SUITE_P(CircumcentersAndOffCenters, DelaunayRefinement, ::testi
                          });
 
 TEST(DelaunayRefinementOrders, EveryOrderIsConflictFreeAndMaximal) {
-  for (RefinementOrder order : {RefinementOrder::fifo, RefinementOrder::lifo,
-                                RefinementOrder::largest_first, RefinementOrder::smallest_first,
-                                RefinementOrder::random}) {
+  for (RefinementOrder order :
+       {RefinementOrder::fifo, RefinementOrder::lifo, RefinementOrder::largest_first,
+        RefinementOrder::smallest_first, RefinementOrder::random}) {
     for (bool off : {false, true}) {
       DelaunayRefinementOptions options;
       options.order = order;

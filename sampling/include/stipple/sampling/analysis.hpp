@@ -20,10 +20,10 @@ struct AnalysisOptions {
   /// Width of the band along the sides that the interior figures leave out (the border makes
   /// samples denser and cells clipped). Negative: twice the largest radius.
   double border = -1;
-  double angle_bin_degrees = 1;   // angle histogram over [0, 180]
-  double edge_bin = 0.02;         // edge length over r histogram over [0, 3]
-  double aspect_bin = 0.02;       // Voronoi aspect ratio histogram over [1, 3]
-  int orientation_bins = 18;      // edge directions over [0, 180) degrees
+  double angle_bin_degrees = 1;  // angle histogram over [0, 180]
+  double edge_bin = 0.02;        // edge length over r histogram over [0, 3]
+  double aspect_bin = 0.02;      // Voronoi aspect ratio histogram over [1, 3]
+  int orientation_bins = 18;     // edge directions over [0, 180) degrees
   bool spectrum = true;
   /// The spectrum of the interior points only, over the interior box as the torus (default), or
   /// of every point over the domain. Every maximal sample is denser along the sides (the border
@@ -46,9 +46,9 @@ struct Histogram {
 struct DensityFigures {
   std::size_t points = 0;
   double area = 0;
-  double per_area = 0;           // N / area
-  double normalized = 0;         // sum of r_i^2 / area; N r^2 / area for a constant r
-  double relative = 0;           // normalized / sparsest_maximal_density
+  double per_area = 0;    // N / area
+  double normalized = 0;  // sum of r_i^2 / area; N r^2 / area for a constant r
+  double relative = 0;    // normalized / sparsest_maximal_density
 };
 
 /// The periodogram P(k) = |sum_j exp(-2 pi i k . x_j)|^2 / N over the frequencies
@@ -65,8 +65,8 @@ struct SpectrumFigures {
   std::vector<float> periodogram;  // row-major, (2V + 1) rows of (2U + 1); k = 0 is set to 0
   /// Annuli of |k| of width radial_bin_width (one frequency step of a square domain), from 0.
   double radial_bin_width = 0;
-  std::vector<double> radial_power;    // mean P over the annulus (NaN if empty)
-  std::vector<double> anisotropy_db;   // 10 log10(variance / mean^2); 0 dB for one white set
+  std::vector<double> radial_power;   // mean P over the annulus (NaN if empty)
+  std::vector<double> anisotropy_db;  // 10 log10(variance / mean^2); 0 dB for one white set
   /// Mean P over 0 < |k| < principal_frequency: about 1 for white noise, small for blue noise.
   double low_frequency_energy = 0;
   /// The largest f such that every annulus below f has mean power < 0.1 (Heck et al. 2013),
@@ -78,10 +78,10 @@ struct SpectrumFigures {
 
 struct PointSetAnalysis {
   Domain domain;
-  double border = 0;          // the band actually left out
+  double border = 0;  // the band actually left out
   double r_min = 0, r_max = 0;
   DensityFigures whole;
-  DensityFigures interior;    // points in [b, W - b] x [b, H - b], over that area
+  DensityFigures interior;  // points in [b, W - b] x [b, H - b], over that area
 
   /// Over every Delaunay edge: min |x_i - x_j| / min(r_i, r_j). At least 1 iff conflict-free.
   double min_separation = 0;

@@ -35,11 +35,12 @@ struct DelaunayRefinementOptions {
 ///
 /// Border: every side of length L is first seeded with n + 1 evenly spaced points, corners
 /// included, n = min(ceil(L / (sqrt(3) r)), floor(L / r)), so the spacing L / n is in [r, 2r)
-/// and at most sqrt(3) r whenever possible (Chew's boundary spacing, the sparse lattice's). Then every point of the boundary is within < r of a seed, so a triangle
-/// whose circumcenter lies outside the rectangle never needs refining (the farthest points of
-/// the rectangle from the sample are the circumcenters inside it and points of the boundary),
-/// and nothing is ever inserted outside. The seed makes a band about r wide along the sides
-/// denser than the interior; measure densities with that band excluded (analysis.hpp).
+/// and at most sqrt(3) r whenever possible (Chew's boundary spacing, the sparse lattice's). Then
+/// every point of the boundary is within < r of a seed, so a triangle whose circumcenter lies
+/// outside the rectangle never needs refining (the farthest points of the rectangle from the sample
+/// are the circumcenters inside it and points of the boundary), and nothing is ever inserted
+/// outside. The seed makes a band about r wide along the sides denser than the interior; measure
+/// densities with that band excluded (analysis.hpp).
 ///
 /// Refinement: triangles whose circumcenter c lies in the closed domain and whose circumradius
 /// is >= r are refined in options.order. DR inserts c. ODR inserts Ungor's off-center: the point
