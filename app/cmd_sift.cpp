@@ -23,7 +23,7 @@ struct SiftArgs {
   double width = 0, height = 0;
   SizingArgs sizing;
   std::uint64_t seed = 1;
-  std::string order = "random";
+  std::string order = "sweep";
   std::string placement = "uniform";
   bool force = false;
   bool quiet = false;
@@ -31,8 +31,8 @@ struct SiftArgs {
 
 PairOrder parse_order(const std::string& s) {
   if (s == "shortest") return PairOrder::shortest_first;
-  if (s == "sweep") return PairOrder::sweep;
-  return PairOrder::random;
+  if (s == "random") return PairOrder::random;
+  return PairOrder::sweep;
 }
 
 int run_sift(const SiftArgs& args, CLI::App& sub) {
@@ -132,7 +132,7 @@ const CommandRegistration registration{Command{
       sub.add_option("--height", args->height, "Domain height");
       add_sizing_options(sub, args->sizing);
       sub.add_option("--seed", args->seed, "Random seed (same input and seed, same output)");
-      sub.add_option("--order", args->order, "Pair order: random, shortest or sweep")
+      sub.add_option("--order", args->order, "Pair order: sweep (default, the densest), random or shortest")
           ->check(CLI::IsMember({"random", "shortest", "sweep"}));
       sub.add_option("--placement", args->placement,
                      "Where the new point is drawn: uniform or max_slack")

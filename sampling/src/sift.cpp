@@ -5,13 +5,14 @@
 // vertex hands its power cell to its neighbours only, so after removing p and q every point of
 // R = cell(p) ∪ cell(q) belongs to the power cell of some k in N, and is uncovered iff no disk
 // of N covers it (points outside R keep their owner, which covered them). Hence the void is
-//   V = ∪_{c in {p,q}} ∪_{k in N} (P_ck \ D_k),  P_ck = cell(c) ∩ {x : k is x's nearest of N},
-// a union of convex polygons minus one disk each. D_o ⊇ V iff D_o contains the boundary of
-// every piece: the polygon vertices outside D_k, the crossings of the polygon with the circle
-// of k, and the point of that circle farthest from o when it lies in the polygon (|x - o| is
-// unimodal along a circle, so elsewhere the arcs' maxima are crossings). These are the
-// "corners" of the paper made exact for rings and border voids: a void that touches the
-// rectangle gets its corners from cell polygons clipped to the rectangle.
+//   V = ∪_{c in {p,q}} (cell(c) \ ∪_{k in N} D_k),
+// and D_o ⊇ V iff D_o contains every point where |x - o| can be largest on V's boundary: the
+// cell vertices, the crossings of cell edges with circles and the circle-circle intersections,
+// each when no other disk covers it, and, on each circle, its farthest point from o when that
+// point bounds V (|x - o| is unimodal along a circle, so elsewhere an arc's maximum is one of
+// its ends). These are the "corners" of the paper, made exact for ring-shaped voids around
+// small disks and for voids on the border: cells are clipped to the rectangle, so its sides
+// and corners give corners too.
 // A replacement o must lie in V (then |x_i - o| >= r_i for every remaining sample, eq. 2a)
 // and cover all of the above (eq. 2b); both are checked for every candidate.
 
@@ -66,12 +67,6 @@ struct Vec {
 struct LocalDisk {
   double x, y, r2, pw;
   std::uint32_t index;
-};
-
-// A piece of the void whose circle reaches inside its polygon: kept for the arc test.
-struct ArcPiece {
-  std::uint32_t begin, end;  // its polygon in arc_polygons_
-  double kx, ky, r;
 };
 
 struct Square {
@@ -297,15 +292,6 @@ class Sifter {
     if (poly.size() < 3) poly.clear();
   }
 
-  // Keeps the part of `poly` where disk `k` is nearest in power distance among `others`.
-  void clip_to_power_cell(std::vector<Vec>& poly, const LocalDisk& k) {
-    for (const LocalDisk& j : near_) {
-      if (j.index == k.index) continue;
-      clip(poly, 2 * (j.x - k.x), 2 * (j.y - k.y), j.pw - k.pw);
-      if (poly.empty()) return;
-    }
-  }
-
   static bool inside_convex(const std::vector<Vec>& poly, std::size_t begin, std::size_t end,
                             const Vec& p, double tolerance) {
     for (std::size_t i = begin; i < end; ++i) {
@@ -352,52 +338,70 @@ class Sifter {
     box_y1_ = std::max(box_y1_, y);
   }
 
-  // Adds the corners and arc pieces of P \ D_k for P = piece_.
-  void add_void_piece(const LocalDisk& k) {
-    const std::size_t m = piece_.size();
-    bool any_out = false;
-    for (const Vec& v : piece_) {
-      const double dx = v.x - k.x, dy = v.y - k.y;
-      if (dx * dx + dy * dy >= k.r2) {
-        any_out = true;
-        add_corner(v.x, v.y);
-      }
+  // Whether a disk of N other than `skip_a` and `skip_b` strictly covers x.
+  bool covered_by_near(const Vec& x, std::uint32_t skip_a, std::uint32_t skip_b) const {
+    for (const LocalDisk& k : near_) {
+      if (k.index == skip_a || k.index == skip_b) continue;
+      const double dx = x.x - k.x, dy = x.y - k.y;
+      if (dx * dx + dy * dy < k.r2) return true;
     }
-    if (!any_out) return;  // P lies inside D_k: no void here
-    bool crosses = false;
+    return false;
+  }
+
+  // The corners of V ∩ cell = cell \ ∪_N D_k (see the top of the file): the cell's vertices,
+  // the crossings of its edges with the circles, and the circle-circle intersections inside
+  // it, each kept when no other disk of N covers it. Together with the farthest-point test of
+  // `judge` these are every point where |x - o| can be largest over the void.
+  void add_cell_void(const std::vector<Vec>& cell) {
+    const std::size_t m = cell.size();
+    for (const Vec& v : cell) {
+      if (!covered_by_near(v, kNoIndex, kNoIndex)) add_corner(v.x, v.y);
+    }
     for (std::size_t i = 0; i < m; ++i) {
-      const Vec& a = piece_[i];
-      const Vec& b = piece_[i + 1 == m ? 0 : i + 1];
+      const Vec& a = cell[i];
+      const Vec& b = cell[i + 1 == m ? 0 : i + 1];
       const double dx = b.x - a.x, dy = b.y - a.y;
-      const double ax = a.x - k.x, ay = a.y - k.y;
       const double qa = dx * dx + dy * dy;
       if (qa == 0) continue;
-      const double qb = 2 * (dx * ax + dy * ay);
-      const double qc = ax * ax + ay * ay - k.r2;
-      const double disc = qb * qb - 4 * qa * qc;
-      if (disc < 0) continue;
-      const double sq = std::sqrt(disc);
-      // Numerically stable roots of qa t^2 + qb t + qc.
-      const double qq = -0.5 * (qb + (qb >= 0 ? sq : -sq));
-      double roots[2] = {qq / qa, qq != 0 ? qc / qq : qq / qa};
-      for (double t : roots) {
-        if (t >= 0 && t <= 1) {
-          crosses = true;
-          add_corner(a.x + t * dx, a.y + t * dy);
+      for (const LocalDisk& k : near_) {
+        const double ax = a.x - k.x, ay = a.y - k.y;
+        const double qb = 2 * (dx * ax + dy * ay);
+        const double qc = ax * ax + ay * ay - k.r2;
+        const double disc = qb * qb - 4 * qa * qc;
+        if (disc < 0) continue;
+        const double sq = std::sqrt(disc);
+        // Numerically stable roots of qa t^2 + qb t + qc.
+        const double qq = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+        const double roots[2] = {qq / qa, qq != 0 ? qc / qq : qq / qa};
+        for (double t : roots) {
+          if (!(t >= 0 && t <= 1)) continue;
+          const Vec x{a.x + t * dx, a.y + t * dy};
+          if (!covered_by_near(x, k.index, kNoIndex)) add_corner(x.x, x.y);
         }
       }
     }
-    const double r = std::sqrt(k.r2);
-    const Vec center{k.x, k.y};
-    if (!crosses && !inside_convex(piece_, 0, m, center, 0)) return;  // circle misses P
-    // The circle's axis extremes inside P are void points too (and bound V's box).
-    const Vec extremes[4] = {{k.x + r, k.y}, {k.x - r, k.y}, {k.x, k.y + r}, {k.x, k.y - r}};
-    for (const Vec& e : extremes) {
-      if (inside_convex(piece_, 0, m, e, 0)) add_corner(e.x, e.y);
+    for (std::size_t i = 0; i < near_.size(); ++i) {
+      const LocalDisk& k = near_[i];
+      const double rk = std::sqrt(k.r2);
+      for (std::size_t j = i + 1; j < near_.size(); ++j) {
+        const LocalDisk& l = near_[j];
+        const double ex = l.x - k.x, ey = l.y - k.y;
+        const double d2 = ex * ex + ey * ey;
+        const double rl = std::sqrt(l.r2);
+        if (d2 >= (rk + rl) * (rk + rl) || d2 <= (rk - rl) * (rk - rl)) continue;
+        const double d = std::sqrt(d2);
+        const double along = (d2 + k.r2 - l.r2) / (2 * d);
+        const double h = std::sqrt(std::max(0.0, k.r2 - along * along));
+        const double ux = ex / d, uy = ey / d;
+        const double bx = k.x + along * ux, by = k.y + along * uy;
+        for (double sign : {1.0, -1.0}) {
+          const Vec x{bx - sign * h * uy, by + sign * h * ux};
+          if (inside_convex(cell, 0, m, x, tolerance_) && !covered_by_near(x, k.index, l.index)) {
+            add_corner(x.x, x.y);
+          }
+        }
+      }
     }
-    const std::uint32_t begin = static_cast<std::uint32_t>(arc_polygons_.size());
-    arc_polygons_.insert(arc_polygons_.end(), piece_.begin(), piece_.end());
-    arcs_.push_back({begin, static_cast<std::uint32_t>(arc_polygons_.size()), k.x, k.y, r});
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
@@ -441,15 +445,20 @@ class Sifter {
       worst = std::max(worst, dx * dx + dy * dy);
       if (worst >= limit) return 0;
     }
-    for (const ArcPiece& arc : arcs_) {
-      const double dx = arc.kx - o.x, dy = arc.ky - o.y;
+    // The farthest point of each circle from o, when it bounds the void.
+    for (const LocalDisk& k : near_) {
+      const double dx = k.x - o.x, dy = k.y - o.y;
       const double d = std::sqrt(dx * dx + dy * dy);
-      const Vec far{arc.kx + arc.r * dx / d, arc.ky + arc.r * dy / d};
-      // Tolerant inside test: checking a point slightly outside only over-constrains.
-      if (inside_convex(arc_polygons_, arc.begin, arc.end, far,
-                        kInsideTolerance * (arc.r + std::abs(arc.kx) + std::abs(arc.ky)))) {
-        const double fx = far.x - o.x, fy = far.y - o.y;
-        worst = std::max(worst, fx * fx + fy * fy);
+      const double rk = std::sqrt(k.r2);
+      const Vec far{k.x + rk * dx / d, k.y + rk * dy / d};
+      const double fx = far.x - o.x, fy = far.y - o.y;
+      const double f2 = fx * fx + fy * fy;
+      if (f2 <= worst) continue;  // farther corners are covered already
+      // Tolerant inside tests: checking a point slightly outside only over-constrains.
+      if ((inside_convex(cell_p_, 0, cell_p_.size(), far, tolerance_) ||
+           inside_convex(cell_q_, 0, cell_q_.size(), far, tolerance_)) &&
+          !covered_by_near(far, k.index, kNoIndex)) {
+        worst = f2;
         if (worst >= limit) return 0;
       }
     }
@@ -562,22 +571,11 @@ class Sifter {
     owner_cell(dp, dq, cell_p_);
     owner_cell(dq, dp, cell_q_);
     corners_.clear();
-    arcs_.clear();
-    arc_polygons_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
-    for (const std::vector<Vec>* cell : {&cell_p_, &cell_q_}) {
-      if (cell->empty()) continue;
-      if (near_.empty()) {
-        for (const Vec& v : *cell) add_corner(v.x, v.y);
-        continue;
-      }
-      for (const LocalDisk& k : near_) {
-        piece_.assign(cell->begin(), cell->end());
-        clip_to_power_cell(piece_, k);
-        if (!piece_.empty()) add_void_piece(k);
-      }
-    }
+    tolerance_ = kInsideTolerance * (sp.r + sq.r);
+    add_cell_void(cell_p_);
+    add_cell_void(cell_q_);
     Vec o{};
     bool replace_by_nothing = corners_.empty();  // the pair covers nothing alone
     if (!replace_by_nothing) {
@@ -621,10 +619,9 @@ class Sifter {
   // Scratch of one pair, reused so that a pair allocates nothing once warm.
   Vec origin_;
   std::vector<LocalDisk> near_;
-  std::vector<Vec> cell_p_, cell_q_, piece_, clip_out_, corners_, hull_, hull_out_;
+  std::vector<Vec> cell_p_, cell_q_, clip_out_, corners_, hull_, hull_out_;
   std::vector<double> side_;
-  std::vector<Vec> arc_polygons_;
-  std::vector<ArcPiece> arcs_;
+  double tolerance_ = 0;  // for point-in-cell tests of void points, relative to the radii
   std::vector<Square> squares_, children_;
   double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };

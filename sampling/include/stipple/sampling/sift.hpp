@@ -28,7 +28,7 @@ enum class Placement {
 
 struct SiftOptions {
   std::uint64_t seed = 1;
-  PairOrder order = PairOrder::random;
+  PairOrder order = PairOrder::sweep;  // the densest in bench_sift's table, spectrum as good
   Placement placement = Placement::uniform;
   /// Runs CGAL's validity check of the final regular triangulation (linear time) and stores
   /// the answer in SiftStats::triangulation_valid. For tests.
