@@ -132,15 +132,15 @@ const CommandRegistration registration{Command{
       sub.add_option("--height", args->height, "Domain height");
       add_sizing_options(sub, args->sizing);
       sub.add_option("--seed", args->seed, "Random seed (same input and seed, same output)");
-      sub.add_option("--order", args->order, "Pair order: sweep (default, the densest), random or shortest")
+      sub.add_option("--order", args->order,
+                     "Pair order: sweep (default, the densest), random or shortest")
           ->check(CLI::IsMember({"random", "shortest", "sweep"}));
       sub.add_option("--placement", args->placement,
                      "Where the new point is drawn: uniform or max_slack")
           ->check(CLI::IsMember({"uniform", "max_slack"}));
       sub.add_flag("--force", args->force,
                    "Sift even when the input has conflicts or holes (no guarantee then)");
-      sub.add_option("-o,--output", args->output, "Points file to write (CSV x,y,r)")
-          ->required();
+      sub.add_option("-o,--output", args->output, "Points file to write (CSV x,y,r)")->required();
       sub.add_flag("--quiet,-q", args->quiet, "Print nothing but errors");
       return [args, &sub] { return run_sift(*args, sub); };
     }}};

@@ -26,8 +26,7 @@ using namespace stipple;
 namespace {
 
 double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // N r^2 / area over the interior, `margin` away from the border (the border has its own
@@ -62,9 +61,10 @@ void density(bool quick) {
     std::printf("%6d %9zu %9zu %9.4f %9.4f %8.1f%%\n", seed, in.size(), out.size(), b, a,
                 100 * (1 - a / b));
   }
-  std::printf("mean: rho %.4f -> %.4f, %.1f%% fewer interior points (paper: 0.70 -> 0.51, 27%%;"
-              " limit 0.385)\n\n",
-              sum_before / seeds, sum_after / seeds, 100 * (1 - sum_after / sum_before));
+  std::printf(
+      "mean: rho %.4f -> %.4f, %.1f%% fewer interior points (paper: 0.70 -> 0.51, 27%%;"
+      " limit 0.385)\n\n",
+      sum_before / seeds, sum_after / seeds, 100 * (1 - sum_after / sum_before));
 }
 
 void camera() {
@@ -80,11 +80,12 @@ void camera() {
   t0 = now_seconds();
   const auto out = sift(in, field, {}, &stats);
   const double t_sift = now_seconds() - t0;
-  std::printf("%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes; "
-              "MPS %.2f s, sift %.2f s\n\n",
-              image.width, image.height, in.size(), out.size(),
-              100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried,
-              stats.passes, t_mps, t_sift);
+  std::printf(
+      "%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes; "
+      "MPS %.2f s, sift %.2f s\n\n",
+      image.width, image.height, in.size(), out.size(),
+      100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried, stats.passes, t_mps,
+      t_sift);
 #else
   std::printf("== camera.png: skipped (stipple::sizing not built) ==\n\n");
 #endif
@@ -110,8 +111,8 @@ void speed(bool quick) {
     // Peak while sifting, beyond the input already held, less the output that is returned.
     const double bytes = double(bench::peak_bytes.load() - base) / double(in.size());
     std::printf("%9zu %9.2f %9.2f %9.2f %12.0f %10.3f %10.0f %9.1f%%\n", in.size(), t_mps, t_sift,
-                t_sift / t_mps, double(in.size()) / t_sift, 1e6 * t_sift / double(in.size()),
-                bytes, 100.0 * (1 - double(out.size()) / double(in.size())));
+                t_sift / t_mps, double(in.size()) / t_sift, 1e6 * t_sift / double(in.size()), bytes,
+                100.0 * (1 - double(out.size()) / double(in.size())));
   }
   std::printf("\n");
 }
@@ -208,8 +209,8 @@ void table(bool quick) {
   const int seeds = quick ? 1 : 3;
   ConstantSizing field(Domain{side, side}, 1);
   const double L = quick ? 60 : 100, x0 = (side - L) / 2;
-  std::printf("%-15s %-10s %8s %8s %9s %8s | %8s %7s %7s %7s %7s\n", "order", "placement",
-              "rho", "fewer", "tried", "sift s", "low E", "peak f", "peak", "aniso", "spike");
+  std::printf("%-15s %-10s %8s %8s %9s %8s | %8s %7s %7s %7s %7s\n", "order", "placement", "rho",
+              "fewer", "tried", "sift s", "low E", "peak f", "peak", "aniso", "spike");
   struct Row {
     const char* name;
     PairOrder order;
@@ -232,9 +233,8 @@ void table(bool quick) {
     s_in.anisotropy += s.anisotropy / seeds;
     s_in.spike += s.spike / seeds;
   }
-  std::printf("%-15s %-10s %8.4f %8s %9s %8s | %8.4f %7.3f %7.3f %7.3f %7.2f\n", "(MPS input)",
-              "-", rho_in, "-", "-", "-", s_in.low, s_in.peak_f, s_in.peak, s_in.anisotropy,
-              s_in.spike);
+  std::printf("%-15s %-10s %8.4f %8s %9s %8s | %8.4f %7.3f %7.3f %7.3f %7.2f\n", "(MPS input)", "-",
+              rho_in, "-", "-", "-", s_in.low, s_in.peak_f, s_in.peak, s_in.anisotropy, s_in.spike);
   for (const Row& row : orders) {
     for (Placement placement : {Placement::uniform, Placement::max_slack}) {
       double rho = 0, tried = 0, seconds = 0;
@@ -263,8 +263,9 @@ void table(bool quick) {
                   sp.anisotropy, sp.spike);
     }
   }
-  std::printf("(low E: mean periodogram for |f| < 0.35/r, white noise = 1; aniso: spread of the"
-              " 36 sector means around the peak; spike: max / mean on that ring)\n\n");
+  std::printf(
+      "(low E: mean periodogram for |f| < 0.35/r, white noise = 1; aniso: spread of the"
+      " 36 sector means around the peak; spike: max / mean on that ring)\n\n");
 }
 
 }  // namespace

@@ -40,8 +40,9 @@ constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
 struct VertexInfo {
   std::uint32_t index = kNoIndex;
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel,
-                                                      CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using Vb =
+    CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, Kernel,
+                                                CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using Fb = CGAL::Regular_triangulation_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Rt = CGAL::Regular_triangulation_2<Kernel, Tds>;
@@ -51,11 +52,11 @@ using BarePoint = Kernel::Point_2;
 
 // Relative safety margins: the exact checks in tests run in floating point too, so a
 // candidate is accepted only with a little room on each side of every inequality.
-constexpr double kCoverMargin = 1e-9;     // |c - o|^2 < r_o^2 (1 - margin)
-constexpr double kConflictMargin = 1e-9;  // |x_i - o|^2 >= r_i^2 (1 + margin)
+constexpr double kCoverMargin = 1e-9;      // |c - o|^2 < r_o^2 (1 - margin)
+constexpr double kConflictMargin = 1e-9;   // |x_i - o|^2 >= r_i^2 (1 + margin)
 constexpr double kInsideTolerance = 1e-9;  // relative, for point-in-polygon of arc points
 
-constexpr int kMaxLevels = 14;           // squares of side bbox / 2^14 are "tiny": give up
+constexpr int kMaxLevels = 14;  // squares of side bbox / 2^14 are "tiny": give up
 constexpr std::size_t kMaxSquares = 4096;
 constexpr int kMaxSlackCandidates = 4;
 
@@ -121,9 +122,14 @@ class Sifter {
         if (!alive_[pair.u] || !alive_[pair.v]) continue;
         ++stats.pairs_tried;
         switch (try_pair(pair.u, pair.v, dirty)) {
-          case Outcome::kept: break;
-          case Outcome::replaced: ++stats.pairs_replaced; break;
-          case Outcome::removed: ++stats.pairs_removed; break;
+          case Outcome::kept:
+            break;
+          case Outcome::replaced:
+            ++stats.pairs_replaced;
+            break;
+          case Outcome::removed:
+            ++stats.pairs_removed;
+            break;
         }
         if (options_.progress && (i & 4095) == 0) {
           // Passes shrink geometrically; the first is most of the work.
@@ -224,7 +230,8 @@ class Sifter {
       do {
         if (!rt_.is_infinite(c)) {
           const std::uint32_t v = c->info().index;
-          if ((!dirty[v] || u < v) && overlap(u, v)) pairs.push_back({std::min(u, v), std::max(u, v), 0});
+          if ((!dirty[v] || u < v) && overlap(u, v))
+            pairs.push_back({std::min(u, v), std::max(u, v), 0});
         }
       } while (++c != end);
     }
@@ -284,8 +291,8 @@ class Sifter {
       if (si <= 0) clip_out_.push_back(poly[i]);
       if ((si <= 0) != (sj <= 0)) {
         const double t = si / (si - sj);
-        clip_out_.push_back({poly[i].x + t * (poly[j].x - poly[i].x),
-                             poly[i].y + t * (poly[j].y - poly[i].y)});
+        clip_out_.push_back(
+            {poly[i].x + t * (poly[j].x - poly[i].x), poly[i].y + t * (poly[j].y - poly[i].y)});
       }
     }
     poly.swap(clip_out_);
@@ -315,8 +322,10 @@ class Sifter {
   // bounding box of c's disk (the void inside the cell lies in the disk).
   void owner_cell(const LocalDisk& c, const LocalDisk& other, std::vector<Vec>& poly) {
     const double r = std::sqrt(c.r2);
-    const double x0 = std::max(-origin_.x, c.x - r), x1 = std::min(domain_.width - origin_.x, c.x + r);
-    const double y0 = std::max(-origin_.y, c.y - r), y1 = std::min(domain_.height - origin_.y, c.y + r);
+    const double x0 = std::max(-origin_.x, c.x - r),
+                 x1 = std::min(domain_.width - origin_.x, c.x + r);
+    const double y0 = std::max(-origin_.y, c.y - r),
+                 y1 = std::min(domain_.height - origin_.y, c.y + r);
     poly.clear();
     if (!(x0 < x1 && y0 < y1)) return;
     poly.push_back({x0, y0});

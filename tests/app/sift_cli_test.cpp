@@ -15,14 +15,16 @@ std::size_t count_lines(const std::string& text) {
   return n;
 }
 
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
 
 TEST(SiftCli, SiftsAValidSampleIntoAValidSmallerOne) {
   TempDir dir;
   const auto in = dir / "in.csv", out = dir / "out.csv";
-  ASSERT_EQ(run_stipple("sample --width 30 --height 20 --radius 1 --seed 3 -o " + quoted(in))
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_stipple("sample --width 30 --height 20 --radius 1 --seed 3 -o " + quoted(in)).exit_code,
+      0);
   const CommandResult r =
       run_stipple("sift " + quoted(in) + " --width 30 --height 20 --seed 5 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -38,8 +40,7 @@ TEST(SiftCli, SiftsAValidSampleIntoAValidSmallerOne) {
 TEST(SiftCli, SameInputAndSeedGiveTheSameBytes) {
   TempDir dir;
   const auto in = dir / "in.csv", a = dir / "a.csv", b = dir / "b.csv", c = dir / "c.csv";
-  ASSERT_EQ(run_stipple("sample --width 25 --height 25 --radius 1 -o " + quoted(in)).exit_code,
-            0);
+  ASSERT_EQ(run_stipple("sample --width 25 --height 25 --radius 1 -o " + quoted(in)).exit_code, 0);
   const std::string common = "sift " + quoted(in) + " --width 25 --height 25 -q ";
   ASSERT_EQ(run_stipple(common + "--seed 9 -o " + quoted(a)).exit_code, 0);
   ASSERT_EQ(run_stipple(common + "--seed 9 -o " + quoted(b)).exit_code, 0);
@@ -89,9 +90,9 @@ TEST(SiftCli, SiftsAnImageFieldSample) {
   if (!std::filesystem::exists(image)) GTEST_SKIP() << "no " << image;
   TempDir dir;
   const auto in = dir / "in.csv", out = dir / "out.csv";
-  ASSERT_EQ(run_stipple("sample --sizing " + quoted(image) + " --rmin 4 -q -o " + quoted(in))
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_stipple("sample --sizing " + quoted(image) + " --rmin 4 -q -o " + quoted(in)).exit_code,
+      0);
   const CommandResult r = run_stipple("sift " + quoted(in) + " --sizing " + quoted(image) +
                                       " --rmin 4 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.output;

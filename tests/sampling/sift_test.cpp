@@ -57,11 +57,10 @@ TEST(Sift, EveryFixtureStaysConflictFreeMaximalInsideAndValid) {
       const auto conflicts = find_conflicts(out);
       EXPECT_TRUE(conflicts.empty()) << conflicts.size() << " conflicts";
       const CoverageReport coverage = uncovered_power_vertices(out, domain);
-      EXPECT_TRUE(coverage.covered()) << coverage.uncovered << " uncovered power vertices, e.g. ("
-                                      << (coverage.examples.empty() ? 0 : coverage.examples[0].x)
-                                      << ", "
-                                      << (coverage.examples.empty() ? 0 : coverage.examples[0].y)
-                                      << ")";
+      EXPECT_TRUE(coverage.covered())
+          << coverage.uncovered << " uncovered power vertices, e.g. ("
+          << (coverage.examples.empty() ? 0 : coverage.examples[0].x) << ", "
+          << (coverage.examples.empty() ? 0 : coverage.examples[0].y) << ")";
       for (const Sample& s : out) {
         ASSERT_TRUE(domain.contains(s.x, s.y)) << s.x << ", " << s.y;
       }
