@@ -58,7 +58,22 @@ class Sampler {
     columns_ = std::max(1, static_cast<int>(nx));
     rows_ = std::max(1, static_cast<int>(ny));
     cells_.assign(std::size_t(columns_) * rows_, Cell{empty_cell, 0});
-    if constexpr (!kConstant) radii_.assign(cells_.size(), 0);
+    if constexpr (!kConstant) {
+      radii_.assign(cells_.size(), 0);
+      block_columns_ = (columns_ + block_side - 1) / block_side;
+      const std::size_t blocks =
+          std::size_t(block_columns_) * std::size_t((rows_ + block_side - 1) / block_side);
+      block_count_.assign(blocks, 0);
+      block_entries_.resize(blocks * block_side * block_side);
+      // The smallest radius over each cell, for the "nothing can be added here" test.
+      cell_min_radius_.resize(cells_.size());
+      for (int j = 0; j < rows_; ++j) {
+        for (int i = 0; i < columns_; ++i) {
+          cell_min_radius_[std::size_t(j) * columns_ + i] =
+              field_.radius_range(clipped_box(i * cell_, j * cell_, cell_)).min;
+        }
+      }
+    }
     expected_ = std::max(1.0, estimate_sample_count(field));
   }
 
@@ -100,64 +115,121 @@ class Sampler {
     return c < 0 ? 0 : (c >= rows_ ? rows_ - 1 : static_cast<int>(c));
   }
 
-  /// True when (x, y) with radius r conflicts with an existing sample (smaller-disk
-  /// criterion: |x - s| < min(r, r_s) <= r, so only samples within r matter).
-  bool conflicts(double x, double y, double r) const {
-    const int i0 = column_of(x - r), i1 = column_of(x + r);
-    const int j0 = row_of(y - r), j1 = row_of(y + r);
-    for (int j = j0; j <= j1; ++j) {
-      const std::size_t row = std::size_t(j) * columns_;
-      for (int i = i0; i <= i1; ++i) {
-        const Cell& c = cells_[row + i];
-        const double dx = c.x - x, dy = c.y - y;  // infinite for an empty cell
-        double m = r;
-        if constexpr (!kConstant) m = std::min(r, radii_[row + i]);
-        if (dx * dx + dy * dy < m * m) return true;
+  Box clipped_box(double x0, double y0, double side) const {
+    return {x0, y0, std::min(x0 + side, domain_.width), std::min(y0 + side, domain_.height)};
+  }
+
+  /// Calls f(cell index) for every sample in the cells that the square of half-side `reach`
+  /// around (x, y) meets, until f returns true; returns whether it did. A large reach (only a
+  /// variable field has one) walks the per-block sample lists instead of every cell.
+  template <class F>
+  bool any_sample_near(double x, double y, double reach, F&& f) const {
+    const int i0 = column_of(x - reach), i1 = column_of(x + reach);
+    const int j0 = row_of(y - reach), j1 = row_of(y + reach);
+    if (kConstant || reach <= 3 * cell_) {
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t row = std::size_t(j) * columns_;
+        for (int i = i0; i <= i1; ++i) {
+          if (std::isfinite(cells_[row + i].x) && f(row + i)) return true;
+        }
+      }
+      return false;
+    }
+    for (int bj = j0 / block_side; bj <= j1 / block_side; ++bj) {
+      for (int bi = i0 / block_side; bi <= i1 / block_side; ++bi) {
+        const std::size_t block = std::size_t(bj) * block_columns_ + bi;
+        const std::uint32_t* entries = &block_entries_[block * block_side * block_side];
+        for (unsigned k = 0; k < block_count_[block]; ++k) {
+          if (f(entries[k])) return true;
+        }
       }
     }
     return false;
   }
 
-  /// The samples that can cover a child of the square [x0, x0 + side]^2 (children clipped
-  /// to the domain), into candidates_ as cell indices. The square's center, clamped to the
-  /// domain, is a point of every non-empty clipped child, so a disk that strictly contains a
-  /// child strictly contains that point: only samples within r of it qualify.
-  void gather_candidates(double x0, double y0, double side) {
-    candidates_.clear();
-    const double cx = std::min(x0 + side / 2, domain_.width);
-    const double cy = std::min(y0 + side / 2, domain_.height);
-    double reach = rmax_;
-    if constexpr (!kConstant) {
-      reach = field_
-                  .radius_range({std::max(0.0, cx - rmax_), std::max(0.0, cy - rmax_),
-                                 std::min(domain_.width, cx + rmax_),
-                                 std::min(domain_.height, cy + rmax_)})
-                  .max;
-    }
-    const int i0 = column_of(cx - reach), i1 = column_of(cx + reach);
-    const int j0 = row_of(cy - reach), j1 = row_of(cy + reach);
-    for (int j = j0; j <= j1; ++j) {
-      const std::size_t row = std::size_t(j) * columns_;
-      for (int i = i0; i <= i1; ++i) {
-        const Cell& c = cells_[row + i];
-        const double dx = c.x - cx, dy = c.y - cy;  // infinite for an empty cell
-        const double r = radius_of(row + i);
-        if (dx * dx + dy * dy < r * r) candidates_.push_back(row + i);
+  /// True when (x, y) with radius r conflicts with an existing sample (smaller-disk
+  /// criterion: |x - s| < min(r, r_s) <= r, so only samples within r matter).
+  bool conflicts(double x, double y, double r) const {
+    if constexpr (kConstant) {
+      // The hot loop of the uniform case, branch-free over empty cells.
+      const int i0 = column_of(x - r), i1 = column_of(x + r);
+      const int j0 = row_of(y - r), j1 = row_of(y + r);
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t row = std::size_t(j) * columns_;
+        for (int i = i0; i <= i1; ++i) {
+          const Cell& c = cells_[row + i];
+          const double dx = c.x - x, dy = c.y - y;  // infinite for an empty cell
+          if (dx * dx + dy * dy < r * r) return true;
+        }
       }
+      return false;
+    } else {
+      return any_sample_near(x, y, r, [&](std::size_t k) {
+        const Cell& c = cells_[k];
+        const double dx = c.x - x, dy = c.y - y;
+        const double m = std::min(r, radii_[k]);
+        return dx * dx + dy * dy < m * m;
+      });
     }
   }
 
-  /// True when one of candidates_ strictly contains the whole box [x0, x1] x [y0, y1].
-  bool covered_by_candidate(double x0, double y0, double x1, double y1) const {
+  /// A square is dropped when one sample s makes every point of it unacceptable: the square
+  /// lies strictly inside the disk of radius min(r_s, smallest r over the square) around s,
+  /// so each of its points x has |x - s| < min(r(x), r_s). Nothing can be added there, and
+  /// every point is covered (by s). This is the smaller-disk criterion's own maximality.
+  ///
+  /// gather_candidates collects, as cell indices, the samples that can do that for a child of
+  /// the square [x0, x0 + side]^2 (children clipped to the domain), given a lower bound
+  /// `rmin_here` of r over the square. The square's center clamped to the domain is a point
+  /// of every non-empty clipped child, so such a sample lies within min(r_s, rmin_here) of it.
+  void gather_candidates(double x0, double y0, double side, double rmin_here) {
+    candidates_.clear();
+    const double cx = std::min(x0 + side / 2, domain_.width);
+    const double cy = std::min(y0 + side / 2, domain_.height);
+    any_sample_near(cx, cy, rmin_here, [&](std::size_t k) {
+      const Cell& c = cells_[k];
+      const double dx = c.x - cx, dy = c.y - cy;
+      const double m = std::min(radius_of(k), rmin_here);
+      if (dx * dx + dy * dy < m * m) candidates_.push_back(k);
+      return false;
+    });
+  }
+
+  /// True when one of candidates_ makes the box [x0, x1] x [y0, y1] unacceptable (see
+  /// gather_candidates); rmin_here is a lower bound of r over the box.
+  bool blocked_by_candidate(double x0, double y0, double x1, double y1,
+                            double rmin_here) const {
     for (std::size_t k : candidates_) {
       const Cell& c = cells_[k];
       // The farthest point of the box from the sample is a corner.
       const double dx = std::max(std::abs(c.x - x0), std::abs(c.x - x1));
       const double dy = std::max(std::abs(c.y - y0), std::abs(c.y - y1));
-      const double r = radius_of(k);
-      if (dx * dx + dy * dy < r * r) return true;
+      const double m = std::min(radius_of(k), rmin_here);
+      if (dx * dx + dy * dy < m * m) return true;
     }
     return false;
+  }
+
+  /// Marks the empty cells where a new sample leaves nothing acceptable (the test of
+  /// gather_candidates with the cell's own smallest radius), so that darts skip them.
+  void mark_blocked_cells(double x, double y, double r) {
+    const int i0 = column_of(x - r), i1 = column_of(x + r);
+    const int j0 = row_of(y - r), j1 = row_of(y + r);
+    for (int j = j0; j <= j1; ++j) {
+      const double cy0 = j * cell_, cy1 = std::min(cy0 + cell_, domain_.height);
+      const double dy = std::max(std::abs(y - cy0), std::abs(y - cy1));
+      if (dy >= r) continue;
+      const std::size_t row = std::size_t(j) * columns_;
+      for (int i = i0; i <= i1; ++i) {
+        Cell& c = cells_[row + i];
+        if (c.x != empty_cell) continue;
+        const double cx0 = i * cell_, cx1 = std::min(cx0 + cell_, domain_.width);
+        const double dx = std::max(std::abs(x - cx0), std::abs(x - cx1));
+        double m = r;
+        if constexpr (!kConstant) m = std::min(r, cell_min_radius_[row + i]);
+        if (dx * dx + dy * dy < m * m) c.x = covered_cell;
+      }
+    }
   }
 
   void accept(double x, double y, double r) {
@@ -168,34 +240,20 @@ class Sampler {
       throw std::logic_error("maximal_poisson_disk_sample: two samples in one cell");
     }
     cells_[cell] = {x, y};
-    if constexpr (!kConstant) radii_[cell] = r;
+    if constexpr (!kConstant) {
+      radii_[cell] = r;
+      const std::size_t column = cell % std::size_t(columns_), row = cell / std::size_t(columns_);
+      const std::size_t block = (row / block_side) * block_columns_ + column / block_side;
+      block_entries_[block * block_side * block_side + block_count_[block]++] =
+          static_cast<std::uint32_t>(cell);
+    }
     ++count_;
     if ((count_ & 0xFFFF) == 0 && options_.progress) {
       options_.progress(std::min(0.99, 0.95 * double(count_) / expected_));
     }
   }
 
-  /// Marks the empty cells that a new disk covers entirely, so that darts skip them.
-  void mark_covered_cells(double x, double y, double r) {
-    const int i0 = column_of(x - r), i1 = column_of(x + r);
-    const int j0 = row_of(y - r), j1 = row_of(y + r);
-    const double r2 = r * r;
-    for (int j = j0; j <= j1; ++j) {
-      const double cy0 = j * cell_, cy1 = std::min(cy0 + cell_, domain_.height);
-      const double dy = std::max(std::abs(y - cy0), std::abs(y - cy1));
-      if (dy * dy >= r2) continue;
-      const std::size_t row = std::size_t(j) * columns_;
-      for (int i = i0; i <= i1; ++i) {
-        Cell& c = cells_[row + i];
-        if (c.x != empty_cell) continue;
-        const double cx0 = i * cell_, cx1 = std::min(cx0 + cell_, domain_.width);
-        const double dx = std::max(std::abs(x - cx0), std::abs(x - cx1));
-        if (dx * dx + dy * dy < r2) c.x = covered_cell;
-      }
-    }
-  }
-
-  /// Fetches the cache lines a conflict test at (x, y) reads, ahead of time.
+    /// Fetches the cache lines a conflict test at (x, y) reads, ahead of time.
   void prefetch_around(double x, double y) const {
     const int i = column_of(x - rmax_);
     const int j0 = row_of(y - rmax_), j1 = row_of(y + rmax_);
@@ -215,7 +273,7 @@ class Sampler {
   /// is rejected like any conflicting dart, so the choice stays uniform over the live list.
   template <class Entry, class Origin, class Dead>
   void throw_darts(std::vector<Entry>& list, std::uint64_t darts, double side, Origin origin,
-                   Dead dead, bool mark_covered) {
+                   Dead dead, bool mark_blocked) {
     constexpr std::size_t batch_size = 64;
     Dart batch[batch_size];
     std::vector<std::size_t> finished;
@@ -240,7 +298,7 @@ class Sampler {
         const double r = radius_at(d.x, d.y);
         if (conflicts(d.x, d.y, r)) continue;
         accept(d.x, d.y, r);
-        if (mark_covered) mark_covered_cells(d.x, d.y, r);
+        if (mark_blocked) mark_blocked_cells(d.x, d.y, r);
         finished.push_back(d.entry);
       }
       // Swap-remove from the back so that the indices still to remove stay valid.
@@ -291,13 +349,15 @@ class Sampler {
       const double half = side_ / 2;
       children.clear();
       for (const Square& q : squares_) {
-        gather_candidates(q.x, q.y, side_);
+        double rmin_here = rmin_;
+        if constexpr (!kConstant) rmin_here = field_.radius_range(clipped_box(q.x, q.y, side_)).min;
+        gather_candidates(q.x, q.y, side_, rmin_here);
         for (int c = 0; c < 4; ++c) {
           const double x0 = q.x + (c & 1) * half, y0 = q.y + (c >> 1) * half;
           if (x0 >= domain_.width || y0 >= domain_.height) continue;
           const double x1 = std::min(x0 + half, domain_.width);
           const double y1 = std::min(y0 + half, domain_.height);
-          if (!covered_by_candidate(x0, y0, x1, y1)) children.push_back({x0, y0});
+          if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here)) children.push_back({x0, y0});
         }
       }
       squares_.swap(children);
@@ -319,7 +379,14 @@ class Sampler {
   int columns_ = 0, rows_ = 0;
   Rng rng_;
   std::vector<Cell> cells_;     // row-major; a sample, empty_cell or covered_cell in x
-  std::vector<double> radii_;   // per cell, variable fields only
+  // Variable fields only: per cell, the sample's radius and the field's smallest radius; per
+  // block of block_side^2 cells, its samples (a cell holds one, so a block at most that many).
+  static constexpr int block_side = 8;
+  std::vector<double> radii_;
+  std::vector<double> cell_min_radius_;
+  int block_columns_ = 0;
+  std::vector<std::uint8_t> block_count_;
+  std::vector<std::uint32_t> block_entries_;
   std::vector<Square> squares_;
   std::vector<std::size_t> candidates_;  // scratch of gather_candidates
   double side_ = 0;
