@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "stipple/renderer/drawing.hpp"
 #include "stipple/sizing/edges.hpp"
@@ -53,6 +55,12 @@ struct RenderSettings {
   double dpi = 300;  // raster outputs' resolution, and the unit of --size ...px
   renderer::Color ink{0, 0, 0};
   renderer::Color paper{1, 1, 1};
+
+  // --- reproducibility
+  /// Recorded in every output (SVG <metadata>, PDF metadata, PNG/TIFF text attributes) so a
+  /// render can be repeated exactly: e.g. {"stipple:style", "<effective preset as TOML>"},
+  /// {"stipple:seed", "1"}, {"stipple:version", "0.1.0"}.
+  std::vector<std::pair<std::string, std::string>> metadata;
 };
 
 }  // namespace stipple::app
