@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <span>
 #include <stdexcept>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stipple/sampling/types.hpp"
@@ -13,11 +15,30 @@
 namespace stipple::renderer {
 
 struct Dot {
-  double x = 0, y = 0;  // center, drawing units
-  double radius = 0;    // drawing units
+  double x = 0, y = 0;    // center, drawing units
+  double radius = 0;      // drawing units
+  std::uint16_t ink = 0;  // index into Drawing::inks
 };
 
+enum class DotShape { circle, square };
+
+/// How SVG draws a dot: a filled <circle>, or, for pen plotters, one short stroke (no fills):
+/// a horizontal segment of length max(0, 2 radius - pen width) with round caps.
+enum class SvgDotMode { circles, strokes };
+
 using Stroke = std::vector<stipple::Point2>;
+
+/// sRGB-encoded color, each channel in [0, 1].
+struct Color {
+  double r = 0, g = 0, b = 0;
+  bool operator==(const Color&) const = default;
+};
+
+/// An ink: a color and the name of its SVG layer.
+struct Ink {
+  std::string name = "dots";
+  Color color{0, 0, 0};
+};
 
 /// Everything in drawing units, origin top-left. The picture is [0, width] x [0, height].
 struct Drawing {
@@ -26,21 +47,32 @@ struct Drawing {
   std::vector<Dot> dots;
   std::vector<Stroke> strokes;
   double stroke_width = 1;  // drawing units
+  DotShape shape = DotShape::circle;
+  /// Dot inks (Dot::ink indexes them); empty means one ink of Page::ink. Edge strokes are
+  /// drawn in Page::ink.
+  std::vector<Ink> inks;
+  /// Key/value pairs recorded in every output (SVG <metadata>, PDF metadata, PNG/TIFF text),
+  /// e.g. the effective style and seed, so a render can be reproduced exactly.
+  std::vector<std::pair<std::string, std::string>> metadata;
 };
 
-/// sRGB-encoded color, each channel in [0, 1].
-struct Color {
-  double r = 0, g = 0, b = 0;
-  bool operator==(const Color&) const = default;
-};
-
-/// The physical page. The picture is scaled uniformly to fit inside it and centered.
+/// The physical page. The picture is scaled uniformly to fit inside the page less its margin
+/// and centered.
 struct Page {
   double width_mm = 0;
   double height_mm = 0;
+  double margin_mm = 0;
   double dpi = 300;  // resolution of raster outputs (and recorded in them)
-  Color ink{0, 0, 0};
+  Color ink{0, 0, 0};    // edge strokes' color, and dots' when Drawing::inks is empty
   Color paper{1, 1, 1};
+  bool transparent_paper = false;  // no background at all (PNG alpha, no SVG/PDF background)
+};
+
+/// SVG options for plotters.
+struct SvgOptions {
+  SvgDotMode mode = SvgDotMode::circles;
+  double pen_width_mm = 0.5;    // strokes mode
+  bool layer_per_ink = false;   // one Inkscape layer per ink (else one "dots" layer)
 };
 
 /// Page placement: page_mm = offset_mm + scale_mm * drawing units.
