@@ -131,6 +131,9 @@ int run_mesh(const MeshArgs& args) {
 
   std::printf("source: %s\n", args.input.empty() ? args.method.c_str() : args.input.c_str());
   std::printf("radius: %.17g\nborder: %.17g\n", r, after.border);
+  if (args.input.empty() || args.sift)
+    std::printf("seed: %llu\n", static_cast<unsigned long long>(args.seed));
+  std::printf("sifted: %s\n", args.sift ? "yes" : "no");
   if (args.sift) {
     print_quality("unsifted_", before);
     const double reduction =
