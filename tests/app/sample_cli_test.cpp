@@ -84,7 +84,15 @@ TEST(SampleCli, PointsRoundTripExactly) {
 
 // The photo case of the property tests: the paper's field on a real photo, many seeds.
 TEST(SampleCli, PhotoFieldSamplesAreConflictFreeAndMaximal) {
-  const auto gray = sizing::load_gray_image(test::shared_image("coins.png"));
+  // A 160 x 120 crop of the coins photo (with its border, coins and background), to keep
+  // 50 seeds quick; the whole photo is sampled by SizingFormOnCamera and the render tests.
+  const auto photo = sizing::load_gray_image(test::shared_image("coins.png"));
+  sizing::GrayImage gray;
+  gray.width = 160;
+  gray.height = 120;
+  for (int y = 0; y < gray.height; ++y) {
+    for (int x = 0; x < gray.width; ++x) gray.values.push_back(photo.at(x + 100, y + 80));
+  }
   const GridSizing field = sizing::stippling_sizing_field(gray, std::sqrt(2.0), 9);
   for (int seed = 1; seed <= 50; ++seed) {
     MpsOptions options;
