@@ -136,12 +136,15 @@ void table1(const Config& c) {
       const int i = int(m);
       const double paper = pass ? paper_after[i] : paper_before[i];
       const double diff = density.mean() - paper;
+      char verdict_text[64];
+      std::snprintf(verdict_text, sizeof verdict_text, "ours %s by %.3f",
+                    diff < 0 ? "sparser" : "denser", std::abs(diff));
+      const std::string verdict = std::abs(diff) <= 0.02 ? "within 0.02" : verdict_text;
       std::printf("%s%-*s %8.2f %8.4f %8.4f %+8.4f %8.3f %7.2f %8.4f   [%.3f, %.3f]  %s\n",
                   pass ? "s" : "", pass ? 5 : 6, name(m), paper, density.mean(), density.stddev(),
                   diff, density.mean() / sparsest_maximal_density,
                   pass ? paper_rel_after[i] : paper_rel_before[i], whole.mean(), edge_min.min(),
-                  edge_max.max(),
-                  std::abs(diff) <= 0.02 ? "within 0.02" : "differs by more than 0.02");
+                  edge_max.max(), verdict.c_str());
     }
   }
   // The limit, measured by the same code on a periodic patch of the lattice.
