@@ -1,5 +1,9 @@
 // stipple render: a photo to stipple art (paper Figure 1) in PNG/TIFF/..., SVG and PDF, all
 // from one sampling, the format of each output chosen by its extension.
+//
+// Settings come from a style preset (--style, default paper), then --set key=value, then
+// render's own flags, later ones winning. The flags that have a style key (--seed, --dpi,
+// --ink, ...) become assignments to it, so the style every output records is the one drawn.
 
 #include <unistd.h>
 
@@ -7,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +22,9 @@
 #include "progress.hpp"
 #include "render_pipeline.hpp"
 #include "render_settings.hpp"
+#include "render_style.hpp"
 #include "stipple/renderer/writers.hpp"
+#include "stipple/styles/load.hpp"
 
 namespace stipple::app {
 namespace {
@@ -28,11 +35,35 @@ struct RenderArgs {
   std::string input;
   std::vector<std::string> outputs;
   std::string points;
-  std::string size;
-  RenderSettings settings;
-  bool no_sift = false, no_edges = false, paper_tone = false;
+  std::string style;
+  std::vector<std::string> sets;
+  /// Render's flags that have a style key, in command-line order of their definition: the
+  /// flag (for error messages) and a function giving its assignments for the style so far.
+  std::vector<std::pair<std::string, std::function<std::vector<std::string>(const styles::Style&)>>>
+      flags;
+  RenderSettings settings;  // what no style key covers: rmin, resolution, max_points, ...
+  bool paper_tone = false;
   bool quiet = false, verbose = false;
 };
+
+std::string number(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// The style after --style, --set and the flags; flag mistakes name the flag.
+styles::Style effective_style(const RenderArgs& args) {
+  styles::Style style = resolve_style(args.style, args.sets);
+  for (const auto& [flag, assignments] : args.flags) {
+    try {
+      styles::apply_overrides(style, assignments(style));
+    } catch (const styles::StyleError& e) {
+      throw CommandError(exit_usage, flag + ": " + e.message());
+    }
+  }
+  return style;
+}
 
 // Fails before any work when an output cannot be written: unknown format, missing or
 // read-only folder.
@@ -47,25 +78,30 @@ void check_output(const fs::path& path, bool is_points) {
   const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
-    throw CommandError(exit_output, path.string() + ": folder " + folder.string() +
-                                        " does not exist");
+    throw CommandError(exit_output,
+                       path.string() + ": folder " + folder.string() + " does not exist");
   if (::access(folder.c_str(), W_OK) != 0)
-    throw CommandError(exit_output, path.string() + ": folder " + folder.string() +
-                                        " is not writable");
+    throw CommandError(exit_output,
+                       path.string() + ": folder " + folder.string() + " is not writable");
 }
 
 int run_render(RenderArgs& args) {
-  RenderSettings& s = args.settings;
-  s.sift = !args.no_sift;
-  s.edges = !args.no_edges;
-  s.match_tone = !args.paper_tone;
-  if (!args.size.empty()) s.page_size = parse_page_size(args.size);
+  const styles::Style style = effective_style(args);
+  RenderSettings base = args.settings;
+  base.match_tone = !args.paper_tone;
+  const RenderSettings s = settings_from_style(style, base);
   for (const auto& out : args.outputs) check_output(out, false);
   if (!args.points.empty()) check_output(args.points, true);
 
   const auto start = std::chrono::steady_clock::now();
   ProgressBar progress(!args.quiet);
-  RenderResult result = render_photo(args.input, s, progress);
+  RenderSettings recorded = s;
+  // What the style does not hold, so that the outputs alone repeat the render.
+  recorded.metadata.emplace_back("stipple:input", fs::path(args.input).filename().string());
+  recorded.metadata.emplace_back("stipple:resolution", std::to_string(s.resolution));
+  if (s.rmin > 0) recorded.metadata.emplace_back("stipple:rmin", number(s.rmin));
+  if (!s.match_tone) recorded.metadata.emplace_back("stipple:tone-matching", "off");
+  RenderResult result = render_photo(args.input, recorded, progress);
 
   progress.stage("writing");
   auto write_start = std::chrono::steady_clock::now();
@@ -96,82 +132,137 @@ int run_render(RenderArgs& args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double sifted =
         result.sampled ? 100.0 * (1.0 - double(result.samples.size()) / result.sampled) : 0.0;
-    std::printf("%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, %.2f s\n",
-                result.samples.size(),
+    std::printf("%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n",
+                result.drawing.dots.size(),
                 s.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) + "% from " +
                           std::to_string(result.sampled))
                              .c_str()
                        : "not sifted",
                 result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
-                total);
+                style.name.c_str(), total);
     if (args.verbose) {
       const StageTimes& t = result.times;
-      std::printf("image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
-                  "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
-                  result.image_width, result.image_height, result.rmin, t.load, t.field,
-                  t.sample, t.sift, t.edges, t.write);
+      std::printf(
+          "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
+          "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
+          result.image_width, result.image_height, result.rmin, t.load, t.field, t.sample, t.sift,
+          t.edges, t.write);
     }
   }
   return exit_ok;
-}
-
-renderer::Color parse_color(const std::string& option, const std::string& text) {
-  unsigned r = 0, g = 0, b = 0;
-  char tail = 0;
-  if (text.size() != 7 || std::sscanf(text.c_str(), "#%2x%2x%2x%c", &r, &g, &b, &tail) != 3)
-    throw CommandError(exit_usage, option + ": expected a color #rrggbb, got '" + text + "'");
-  return {r / 255.0, g / 255.0, b / 255.0};
 }
 
 const CommandRegistration registration{Command{
     "render", "Render a photo as stipple art (PNG, TIFF, JPEG, SVG, PDF by extension)", 5,
     [](CLI::App& sub) -> CommandRun {
       auto args = std::make_shared<RenderArgs>();
-      auto ink = std::make_shared<std::string>();
-      auto paper = std::make_shared<std::string>();
       RenderSettings& s = args->settings;
+      // A flag with a style key: `make` turns its parsed value into assignments. Flags are
+      // applied in this order, after --set.
+      auto flag = [args](CLI::Option* option, auto make) {
+        const std::string name = option->get_name();
+        args->flags.emplace_back(name, [option, make](const styles::Style& style) {
+          return option->count() ? make(style) : std::vector<std::string>{};
+        });
+      };
       sub.add_option("input", args->input, "Photo (any format OpenImageIO reads)")->required();
       sub.add_option("-o,--output", args->outputs,
                      "Output file; repeat for several (format from the extension)")
           ->required();
       sub.add_option("--points", args->points,
                      "Also write the final dots as a points file (input-pixel coordinates)");
-      sub.add_option("--seed", s.seed, "Random seed (same seed, same art)");
-      sub.add_option("--size", args->size,
-                     "Page size WxH with unit mm, in or px (px at --dpi); default: long side "
-                     "200 mm, the photo's aspect ratio");
-      sub.add_option("--dpi", s.dpi, "Raster resolution, recorded in the file (default 300)");
-      sub.add_flag("--no-sift", args->no_sift, "Draw the maximal sample without sifting it");
-      sub.add_flag("--no-edges", args->no_edges, "Draw no edge strokes");
+      sub.add_option("--style", args->style,
+                     "Style preset: a bundled name (see `stipple styles`) or a .toml file; "
+                     "default " +
+                         std::string(styles::default_style_name));
+      sub.add_option("--set", args->sets,
+                     "Override one style key, e.g. --set dots.color=#ff0000 (repeatable; wins "
+                     "over the preset, loses to the flags below)")
+          ->allow_extra_args(false);
+      auto seed = std::make_shared<std::uint64_t>();
+      flag(sub.add_option("--seed", *seed, "Random seed (same seed, same art): sampling.seed"),
+           [seed](const styles::Style&) {
+             return std::vector<std::string>{"sampling.seed=" + std::to_string(*seed)};
+           });
+      auto size = std::make_shared<std::string>();
+      flag(
+          sub.add_option("--size", *size,
+                         "Page size WxH with unit mm, in or px (px at --dpi): page.width, "
+                         "page.height, page.unit; auto: the picture's long side 200 mm"),
+          [size](const styles::Style&) {
+            const PageSize p = parse_page_size(*size);
+            const char* unit = p.unit == SizeUnit::mm ? "mm" : p.unit == SizeUnit::in ? "in" : "px";
+            return std::vector<std::string>{"page.width=" + number(p.width),
+                                            "page.height=" + number(p.height),
+                                            std::string("page.unit=") + unit};
+          });
+      auto dpi = std::make_shared<double>();
+      flag(sub.add_option("--dpi", *dpi, "Raster resolution, recorded in the file: page.dpi"),
+           [dpi](const styles::Style&) {
+             return std::vector<std::string>{"page.dpi=" + number(*dpi)};
+           });
+      flag(sub.add_flag("--no-sift")->description("Draw the maximal sample without sifting it"),
+           [](const styles::Style&) { return std::vector<std::string>{"sampling.sift=false"}; });
+      flag(sub.add_flag("--no-edges")->description("Draw no edge strokes"),
+           [](const styles::Style&) { return std::vector<std::string>{"edges.enabled=false"}; });
       sub.add_option("--rmin", s.rmin,
-                     "Smallest disk radius in input pixels (default: from --resolution)");
+                     "Smallest disk radius in input pixels, instead of density.spacing");
       sub.add_option("--resolution", s.resolution,
-                     "Sampling cells along the longer side when --rmin is not given (default "
-                     "1000, at most the photo's pixels)");
-      sub.add_option("--contrast", s.contrast, "A in r = rmin (1 + A g^2) (default 9)");
+                     "Sampling cells along the longer side (default 1000, at most the photo's "
+                     "pixels): the unit of px lengths in styles");
+      auto contrast = std::make_shared<double>();
+      flag(sub.add_option("--contrast", *contrast, "A in r = rmin (1 + A g^2): tone.contrast"),
+           [contrast](const styles::Style&) {
+             return std::vector<std::string>{"tone.contrast=" + number(*contrast)};
+           });
       sub.add_flag("--paper-tone", args->paper_tone,
                    "Use the paper's plain r(g), without matching the dot coverage to the tone");
-      sub.add_option("--dot-scale", s.dot_scale, "Dot radius / rmin (default 0.7)");
-      sub.add_option("--stroke-scale", s.stroke_scale, "Edge width / rmin (default 0.6)");
-      sub.add_option("--black", s.tone.black_point, "Levels: luminance drawn black (0)");
-      sub.add_option("--white", s.tone.white_point, "Levels: luminance drawn white (1)");
-      sub.add_option("--gamma", s.tone.gamma, "Gamma on the gray values (> 1 lightens)");
-      sub.add_flag("--invert", s.tone.invert, "Invert the gray values");
-      sub.add_option("--ink", *ink, "Ink color #rrggbb (default #000000)");
-      sub.add_option("--paper", *paper,
-                     "Paper color #rrggbb (default #ffffff; transparent pixels show it)");
+      auto dot_scale = std::make_shared<double>();
+      flag(sub.add_option("--dot-scale", *dot_scale,
+                          "Dot radius / rmin: dots.radius = this x density.spacing (absolute)"),
+           [dot_scale](const styles::Style& style) {
+             return std::vector<std::string>{
+                 "dots.radius_mode=absolute",
+                 "dots.radius=" + number(*dot_scale * style.density.spacing)};
+           });
+      auto stroke_scale = std::make_shared<double>();
+      flag(sub.add_option("--stroke-scale", *stroke_scale,
+                          "Edge width / rmin: edges.width = this x density.spacing"),
+           [stroke_scale](const styles::Style& style) {
+             return std::vector<std::string>{"edges.width=" +
+                                             number(*stroke_scale * style.density.spacing)};
+           });
+      auto tone_flag = [&](const char* name, const char* key, const char* help) {
+        auto value = std::make_shared<double>();
+        flag(sub.add_option(name, *value, help), [value, key](const styles::Style&) {
+          return std::vector<std::string>{std::string(key) + "=" + number(*value)};
+        });
+      };
+      tone_flag("--black", "tone.black_point", "Levels: luminance drawn black: tone.black_point");
+      tone_flag("--white", "tone.white_point", "Levels: luminance drawn white: tone.white_point");
+      tone_flag("--gamma", "tone.gamma", "Gamma on the gray values (> 1 lightens): tone.gamma");
+      flag(sub.add_flag("--invert")->description("Invert the gray values: tone.invert"),
+           [](const styles::Style&) { return std::vector<std::string>{"tone.invert=true"}; });
+      auto ink = std::make_shared<std::string>();
+      flag(sub.add_option("--ink", *ink,
+                          "Ink color #rrggbb of dots and edges: dots.color, "
+                          "edges.color"),
+           [ink](const styles::Style&) {
+             return std::vector<std::string>{"dots.color=" + *ink, "edges.color=" + *ink};
+           });
+      auto paper = std::make_shared<std::string>();
+      flag(sub.add_option("--paper", *paper,
+                          "Paper color #rrggbb (transparent pixels show it): paper.color"),
+           [paper](const styles::Style&) {
+             return std::vector<std::string>{"paper.color=" + *paper};
+           });
       sub.add_option("--max-points", s.max_points, "Refuse renders above this many dots (5e6)");
       sub.add_flag("-q,--quiet", args->quiet, "No progress bar and no summary");
       sub.add_flag("-v,--verbose", args->verbose, "Also print the image size and stage times");
-      return [args, ink, paper] {
-        if (!ink->empty()) args->settings.ink = parse_color("--ink", *ink);
-        if (!paper->empty()) {
-          args->settings.paper = parse_color("--paper", *paper);
-          const auto& p = args->settings.paper;
-          args->settings.tone.paper = {p.r, p.g, p.b};
-        }
-        return run_render(*args);
-      };
+      sub.footer(
+          "Precedence: the preset < --set < the flags above. Every output records the "
+          "effective style (seed included) and the input's name.");
+      return [args] { return run_render(*args); };
     }}};
 
 }  // namespace

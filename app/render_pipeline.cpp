@@ -51,8 +51,10 @@ PageSize parse_page_size(const std::string& text) {
     size.height = std::stod(tail, &used);
     rest = tail.substr(used);
   } catch (const std::exception&) {
-    throw CommandError(exit_usage, "--size: expected WxH followed by mm, in or px (e.g. "
-                                   "210x297mm), got '" + text + "'");
+    throw CommandError(exit_usage,
+                       "--size: expected WxH followed by mm, in or px (e.g. "
+                       "210x297mm), got '" +
+                           text + "'");
   }
   if (rest == "mm") {
     size.unit = SizeUnit::mm;
@@ -78,31 +80,57 @@ renderer::Page make_page(const RenderSettings& s, int image_width, int image_hei
   }
   renderer::Page page;
   page.dpi = s.dpi;
-  page.ink = s.ink;
+  page.ink = s.edge_ink;
   page.paper = s.paper;
-  if (s.page_size.width == 0 && s.page_size.height == 0) {
+  page.transparent_paper = s.transparent_paper;
+  const double per_unit = s.page_size.unit == SizeUnit::mm   ? 1.0
+                          : s.page_size.unit == SizeUnit::in ? 25.4
+                                                             : 25.4 / s.dpi;
+  const double margin = s.page_size.margin * per_unit;
+  if (!(std::isfinite(margin) && margin >= 0))
+    throw CommandError(exit_usage, "page margin must be >= 0");
+  page.margin_mm = margin;
+  const double w = s.page_size.width * per_unit, h = s.page_size.height * per_unit;
+  const double aspect = double(image_height) / image_width;
+  if (w == 0 && h == 0) {
+    // The picture's longer side is 200 mm: it fits A4 and a plotter's usual bed.
     const double long_side = 200.0;
     const double m = std::max(image_width, image_height);
-    page.width_mm = long_side * image_width / m;
-    page.height_mm = long_side * image_height / m;
+    page.width_mm = long_side * image_width / m + 2 * margin;
+    page.height_mm = long_side * image_height / m + 2 * margin;
+  } else if (h == 0) {
+    page.width_mm = w;
+    page.height_mm = (w - 2 * margin) * aspect + 2 * margin;
+  } else if (w == 0) {
+    page.height_mm = h;
+    page.width_mm = (h - 2 * margin) / aspect + 2 * margin;
   } else {
-    const double per_unit = s.page_size.unit == SizeUnit::mm   ? 1.0
-                            : s.page_size.unit == SizeUnit::in ? 25.4
-                                                               : 25.4 / s.dpi;
-    page.width_mm = s.page_size.width * per_unit;
-    page.height_mm = s.page_size.height * per_unit;
+    page.width_mm = w;
+    page.height_mm = h;
   }
   if (!(page.width_mm <= 10'000 && page.height_mm <= 10'000 && page.width_mm >= 1 &&
         page.height_mm >= 1)) {
     throw CommandError(exit_usage, "--size: each side must be between 1 mm and 10 m");
   }
+  if (!(2 * margin < page.width_mm && 2 * margin < page.height_mm))
+    throw CommandError(exit_usage, "page margin leaves no room for the picture");
   return page;
+}
+
+double mm_per_image_pixel(const renderer::Page& page, int image_width, int image_height) {
+  return std::min((page.width_mm - 2 * page.margin_mm) / image_width,
+                  (page.height_mm - 2 * page.margin_mm) / image_height);
 }
 
 RenderResult render_photo(const std::filesystem::path& input, const RenderSettings& s,
                           ProgressBar& progress) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!(std::isfinite(s.rmin) && s.rmin >= 0)) throw CommandError(exit_usage, "--rmin must be >= 0");
+  if (!(std::isfinite(s.rmin) && s.rmin >= 0))
+    throw CommandError(exit_usage, "--rmin must be >= 0");
+  if (!positive(s.spacing)) throw CommandError(exit_usage, "density.spacing must be > 0");
+  if (!(s.size_by_tone >= 0 && s.size_by_tone <= 1))
+    throw CommandError(exit_usage, "dots.size_by_tone must be in [0, 1]");
+  if (!positive(s.pen_scale)) throw CommandError(exit_usage, "svg.pen_width must be > 0");
   if (!(std::isfinite(s.contrast) && s.contrast >= 0))
     throw CommandError(exit_usage, "--contrast must be >= 0");
   if (s.resolution < 2 || s.resolution > 100'000)
@@ -130,15 +158,19 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
 
   progress.stage("sizing");
   const int long_side = std::max(gray.width, gray.height);
+  const double mm_per_pixel = mm_per_image_pixel(result.page, gray.width, gray.height);
   const double rmin = s.rmin > 0 ? s.rmin
-                                 : std::numbers::sqrt2 *
-                                       std::max(1.0, double(long_side) / s.resolution);
+                      : s.spacing_unit == SpacingUnit::mm
+                          ? s.spacing / mm_per_pixel
+                          : s.spacing * std::max(1.0, double(long_side) / s.resolution);
   result.rmin = rmin;
   const double density = s.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
   sizing::GrayImage toned;
-  if (s.match_tone && s.contrast > 0) {
+  // Matching needs dots of one size for one spacing; relative dots grow with the spacing, so
+  // their coverage is the same in every tone and only size_by_tone can carry it.
+  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
     toned = gray;
     for (float& v : toned.values) v = float(sizing::linear_to_srgb(v));
     toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
@@ -179,17 +211,37 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
   drawing.stroke_width = s.stroke_scale * rmin;
   if (s.edges) {
     progress.stage("edges");
+    sizing::EdgeOptions edge_options = s.edge_options;
+    // The fraction of the diagonal is the same in the working image as in the photo.
+    if (s.edge_min_length_scale)
+      edge_options.min_length =
+          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
     try {
-      for (auto& stroke : sizing::detect_edges(gray, s.edge_options))
+      for (auto& stroke : sizing::detect_edges(gray, edge_options))
         drawing.strokes.push_back(std::move(stroke));
     } catch (const InvalidArgument& e) {
       throw CommandError(exit_usage, e.what());
     }
   }
-  const double dot_radius = s.dot_scale * rmin;
+  drawing.shape = s.shape;
+  drawing.inks = {renderer::Ink{"dots", s.ink}};
+  drawing.metadata = s.metadata;
   drawing.dots.reserve(result.samples.size());
-  for (const Sample& p : result.samples) drawing.dots.push_back({p.x, p.y, dot_radius});
-  renderer::order_for_plotting(drawing);
+  for (const Sample& p : result.samples) {
+    double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
+    if (s.size_by_tone > 0) {
+      // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
+      const int x = std::clamp(int(p.x), 0, gray.width - 1);
+      const int y = std::clamp(int(p.y), 0, gray.height - 1);
+      radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+    }
+    // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
+    if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
+  }
+  if (s.optimize_travel) renderer::order_for_plotting(drawing);
+  result.svg.mode = s.svg_mode;
+  result.svg.pen_width_mm = s.pen_scale * rmin * mm_per_pixel;
+  result.svg.layer_per_ink = s.layer_per_ink;
   result.times.edges = clock.lap();
   progress.update(1.0);
   return result;

@@ -22,8 +22,9 @@ struct RenderResult {
   double rmin = 0;                        // input pixels
   std::vector<Sample> samples;            // final dots' centers and disk radii, input pixels
   std::size_t sampled = 0;                // points of the MPS before sifting
-  renderer::Drawing drawing;              // in plotting order
+  renderer::Drawing drawing;              // in plotting order when optimize_travel
   renderer::Page page;
+  renderer::SvgOptions svg;  // pen width resolved to mm
   StageTimes times;
 };
 
@@ -35,5 +36,8 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
 /// The page for a photo of the given size (default size, units resolved). Throws
 /// CommandError(exit_usage) for a page or dpi out of range.
 renderer::Page make_page(const RenderSettings& settings, int image_width, int image_height);
+
+/// The picture's scale on `page`: it is fitted inside the page less its margins.
+double mm_per_image_pixel(const renderer::Page& page, int image_width, int image_height);
 
 }  // namespace stipple::app
