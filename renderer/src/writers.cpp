@@ -9,8 +9,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <numbers>
+#include <span>
+#include <string_view>
 
 namespace stipple::renderer {
 
@@ -30,28 +33,123 @@ std::string lower_extension(const fs::path& path) {
   return ext;
 }
 
-// Draws the page in Cairo user units of `units_per_mm` (points for PDF, pixels for raster).
-void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, double units_per_mm) {
-  const Placement pl = place(drawing, page);
-  cairo_set_source_rgb(cr, page.paper.r, page.paper.g, page.paper.b);
-  cairo_paint(cr);
-  cairo_save(cr);
-  cairo_scale(cr, units_per_mm, units_per_mm);
-  cairo_translate(cr, pl.offset_x_mm, pl.offset_y_mm);
-  cairo_scale(cr, pl.scale_mm, pl.scale_mm);
-  cairo_set_source_rgb(cr, page.ink.r, page.ink.g, page.ink.b);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);  // overlapping dots are one union of ink
-  for (std::size_t start = 0; start < drawing.dots.size(); start += kDotsPerPath) {
-    const std::size_t end = std::min(drawing.dots.size(), start + kDotsPerPath);
-    for (std::size_t i = start; i < end; ++i) {
-      const Dot& d = drawing.dots[i];
+// The dots grouped by ink: inks[k] draws dots[order[begin[k]] .. order[begin[k + 1] - 1]],
+// each group in the drawing's order. Every writer draws ink 0 first, so later inks cover
+// earlier ones in the same way in every format.
+struct InkGroups {
+  std::vector<Ink> inks;
+  std::vector<std::size_t> order;
+  std::vector<std::size_t> begin;  // inks.size() + 1 entries
+
+  std::span<const std::size_t> dots_of(std::size_t ink) const {
+    return std::span(order).subspan(begin[ink], begin[ink + 1] - begin[ink]);
+  }
+};
+
+InkGroups group_by_ink(const Drawing& drawing, const Page& page) {
+  InkGroups g;
+  g.inks = drawing.inks;
+  if (g.inks.empty()) g.inks.push_back(Ink{"dots", page.ink});
+  g.begin.assign(g.inks.size() + 1, 0);
+  for (const Dot& d : drawing.dots) ++g.begin[d.ink + 1];  // validate() checked the indices
+  for (std::size_t k = 1; k < g.begin.size(); ++k) g.begin[k] += g.begin[k - 1];
+  g.order.resize(drawing.dots.size());
+  std::vector<std::size_t> next(g.begin.begin(), g.begin.end() - 1);
+  for (std::size_t i = 0; i < drawing.dots.size(); ++i) g.order[next[drawing.dots[i].ink]++] = i;
+  return g;
+}
+
+bool is_gray(const Color& c) { return c.r == c.g && c.g == c.b; }
+
+std::uint8_t to_byte(double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
+
+// The metadata as one TOML document (`"key" = value`), for formats with a single free-text
+// field: multi-line values become literal '''strings''' so a TOML preset reads as itself.
+std::string metadata_toml(const Drawing& drawing) {
+  auto basic = [](std::string_view s) {
+    std::string out = "\"";
+    for (const unsigned char c : s) {
+      if (c == '"' || c == '\\') {
+        out += '\\';
+        out += char(c);
+      } else if (c == '\n') {
+        out += "\\n";
+      } else if (c < 0x20 || c == 0x7F) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", c);
+        out += buf;
+      } else {
+        out += char(c);
+      }
+    }
+    return out + "\"";
+  };
+  std::string out;
+  for (const auto& [key, value] : drawing.metadata) {
+    out += basic(key);
+    out += " = ";
+    const bool controls = std::any_of(value.begin(), value.end(), [](unsigned char c) {
+      return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7F;
+    });
+    if (value.find('\n') != std::string::npos && !controls &&
+        value.find("'''") == std::string::npos && value.back() != '\'') {
+      out += "'''\n" + value + "'''";  // the newline after ''' is not part of the value
+    } else {
+      out += basic(value);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void check_cairo(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw RenderError(std::string(what) + ": " + cairo_status_to_string(status));
+}
+
+// Adds the dots to the current path (one sub-path each, all wound the same way so that the
+// nonzero rule fills their union).
+void add_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
+  for (const std::size_t i : dots) {
+    const Dot& d = drawing.dots[i];
+    if (drawing.shape == DotShape::square) {
+      cairo_rectangle(cr, d.x - d.radius, d.y - d.radius, 2 * d.radius, 2 * d.radius);
+    } else {
       cairo_new_sub_path(cr);
       cairo_arc(cr, d.x, d.y, d.radius, 0, 2 * std::numbers::pi);
       cairo_close_path(cr);
     }
-    cairo_fill(cr);
+  }
+}
+
+// Draws the page in Cairo user units of `units_per_mm` (points for PDF, pixels for raster):
+// the paper unless it is transparent, each ink's dots in fills of at most kDotsPerPath dots,
+// then the edge strokes in Page::ink. `color` maps an ink's color to what is drawn (the
+// raster's gray path draws coverage only).
+template <class SetColor>
+void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const InkGroups& groups,
+                double units_per_mm, SetColor set_color) {
+  const Placement pl = place(drawing, page);
+  if (!page.transparent_paper) {
+    set_color(cr, page.paper);
+    cairo_paint(cr);
+  }
+  cairo_save(cr);
+  cairo_scale(cr, units_per_mm, units_per_mm);
+  cairo_translate(cr, pl.offset_x_mm, pl.offset_y_mm);
+  cairo_scale(cr, pl.scale_mm, pl.scale_mm);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);  // overlapping dots are one union of ink
+  for (std::size_t k = 0; k < groups.inks.size(); ++k) {
+    const auto dots = groups.dots_of(k);
+    if (dots.empty()) continue;
+    set_color(cr, groups.inks[k].color);
+    for (std::size_t start = 0; start < dots.size(); start += kDotsPerPath) {
+      add_dots(cr, drawing, dots.subspan(start, std::min(kDotsPerPath, dots.size() - start)));
+      cairo_fill(cr);
+    }
   }
   if (!drawing.strokes.empty()) {
+    set_color(cr, page.ink);
     cairo_set_line_width(cr, drawing.stroke_width);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -65,10 +163,13 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, double un
   cairo_restore(cr);
 }
 
-void check_cairo(cairo_status_t status, const char* what) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw RenderError(std::string(what) + ": " + cairo_status_to_string(status));
-}
+void set_rgb(cairo_t* cr, const Color& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+
+// zlib level and libpng filter of PNG outputs, picked with bench_writers on a 40k-dot page
+// (see the commit message for the figures): stipple pages are mostly flat paper, which level 1
+// already squeezes well, while the default level 6 with adaptive filtering costs ~4x the time.
+constexpr int kPngCompressionLevel = 1;
+constexpr int kPngFilter = 0x20;  // PNG_FILTER_UP
 
 void write_raster(const Drawing& drawing, const Page& page, const fs::path& file) {
   const RasterSize size = raster_size(page);
@@ -77,145 +178,353 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     throw RenderError("raster of " + std::to_string(size.width) + " x " +
                       std::to_string(size.height) + " pixels is too large (lower --dpi)");
   }
+  const InkGroups groups = group_by_ink(drawing, page);
+  // The colors that actually reach the page.
+  std::vector<Color> used;
+  for (std::size_t k = 0; k < groups.inks.size(); ++k)
+    if (!groups.dots_of(k).empty()) used.push_back(groups.inks[k].color);
+  if (std::any_of(drawing.strokes.begin(), drawing.strokes.end(),
+                  [](const Stroke& s) { return s.size() >= 2; })) {
+    used.push_back(page.ink);
+  }
+  const bool transparent = page.transparent_paper;
+  const bool gray = std::all_of(used.begin(), used.end(), is_gray) &&
+                    (transparent || is_gray(page.paper));
+  const int color_channels = gray ? 1 : 3;
+  const int channels = color_channels + (transparent ? 1 : 0);
+  // One color on the page: rasterize coverage only (A8, a quarter of the memory traffic) and
+  // blend it with the paper while converting.
+  const bool one_color =
+      used.empty() || std::all_of(used.begin(), used.end(), [&](const Color& c) {
+        return to_byte(c.r) == to_byte(used[0].r) && to_byte(c.g) == to_byte(used[0].g) &&
+               to_byte(c.b) == to_byte(used[0].b);
+      });
+  const cairo_format_t format = one_color     ? CAIRO_FORMAT_A8
+                                : transparent ? CAIRO_FORMAT_ARGB32
+                                              : CAIRO_FORMAT_RGB24;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, size.width, size.height),
-      cairo_surface_destroy);
+      cairo_image_surface_create(format, size.width, size.height), cairo_surface_destroy);
   check_cairo(cairo_surface_status(surface.get()), "cannot create the raster");
   {
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
                                                           cairo_destroy);
     // Pixels per mm in x and y differ slightly after rounding the raster size; use x's.
-    draw_cairo(cr.get(), drawing, page, size.width / page.width_mm);
+    const double px_per_mm = size.width / page.width_mm;
+    if (one_color) {
+      Page coverage = page;
+      coverage.transparent_paper = true;  // the paper is blended in below
+      draw_cairo(cr.get(), drawing, coverage, groups, px_per_mm,
+                 [](cairo_t* c, const Color&) { cairo_set_source_rgba(c, 0, 0, 0, 1); });
+    } else {
+      draw_cairo(cr.get(), drawing, page, groups, px_per_mm, set_rgb);
+    }
     check_cairo(cairo_status(cr.get()), "cannot draw");
   }
   cairo_surface_flush(surface.get());
 
   const unsigned char* data = cairo_image_surface_get_data(surface.get());
   const int stride = cairo_image_surface_get_stride(surface.get());
-  const bool gray = page.ink.r == page.ink.g && page.ink.g == page.ink.b &&
-                    page.paper.r == page.paper.g && page.paper.g == page.paper.b;
-  const int channels = gray ? 1 : 3;
   std::vector<unsigned char> pixels(std::size_t(size.width) * size.height * channels);
-  for (int y = 0; y < size.height; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::size_t(y) * stride);
-    unsigned char* out = pixels.data() + std::size_t(y) * size.width * channels;
-    for (int x = 0; x < size.width; ++x) {
-      const std::uint32_t p = row[x];  // native-endian xRGB
-      if (gray) {
-        out[x] = (p >> 8) & 0xFF;
+  if (one_color) {
+    // lut[c][a]: channel c of a pixel of coverage a.
+    const Color ink = used.empty() ? page.ink : used[0];
+    const double ink_c[3] = {ink.r, ink.g, ink.b};
+    const double paper_c[3] = {page.paper.r, page.paper.g, page.paper.b};
+    unsigned char lut[4][256];
+    for (int a = 0; a < 256; ++a) {
+      for (int c = 0; c < color_channels; ++c) {
+        lut[c][a] = transparent ? to_byte(ink_c[c])
+                                : to_byte(paper_c[c] + (ink_c[c] - paper_c[c]) * (a / 255.0));
+      }
+      if (transparent) lut[color_channels][a] = std::uint8_t(a);
+    }
+    for (int y = 0; y < size.height; ++y) {
+      const unsigned char* row = data + std::size_t(y) * stride;
+      unsigned char* out = pixels.data() + std::size_t(y) * size.width * channels;
+      if (channels == 1) {
+        for (int x = 0; x < size.width; ++x) out[x] = lut[0][row[x]];
       } else {
-        out[3 * x] = (p >> 16) & 0xFF;
-        out[3 * x + 1] = (p >> 8) & 0xFF;
-        out[3 * x + 2] = p & 0xFF;
+        for (int x = 0; x < size.width; ++x)
+          for (int c = 0; c < channels; ++c) out[channels * x + c] = lut[c][row[x]];
+      }
+    }
+  } else {
+    for (int y = 0; y < size.height; ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::size_t(y) * stride);
+      unsigned char* out = pixels.data() + std::size_t(y) * size.width * channels;
+      for (int x = 0; x < size.width; ++x) {
+        const std::uint32_t p = row[x];  // native-endian (premultiplied) ARGB
+        unsigned rgb[3] = {(p >> 16) & 0xFF, (p >> 8) & 0xFF, p & 0xFF};
+        const unsigned a = transparent ? p >> 24 : 255;
+        if (transparent && a != 255) {
+          for (unsigned& v : rgb) v = a ? (v * 255 + a / 2) / a : 0;
+        }
+        unsigned char* o = out + std::size_t(x) * channels;
+        if (gray) {
+          o[0] = std::uint8_t(rgb[1]);
+        } else {
+          o[0] = std::uint8_t(rgb[0]);
+          o[1] = std::uint8_t(rgb[1]);
+          o[2] = std::uint8_t(rgb[2]);
+        }
+        if (transparent) o[color_channels] = std::uint8_t(a);
       }
     }
   }
+  surface.reset();
+
   auto out = OIIO::ImageOutput::create(file.string());
   if (!out) throw RenderError("no writer for " + lower_extension(file));
+  if (transparent && !out->supports("alpha"))
+    throw RenderError(lower_extension(file) + " has no alpha channel for a transparent paper");
   OIIO::ImageSpec spec(size.width, size.height, channels, OIIO::TypeDesc::UINT8);
+  if (transparent) spec.alpha_channel = channels - 1;
+  // First, so that a key can never replace one of the writer's settings below.
+  for (const auto& [key, value] : drawing.metadata) spec.attribute(key, value);
+  // Formats other than PNG drop unknown names; TIFF, JPEG, ... keep an ImageDescription.
+  if (!drawing.metadata.empty() && lower_extension(file) != ".png")
+    spec.attribute("ImageDescription", metadata_toml(drawing));
   spec.attribute("XResolution", float(page.dpi));
   spec.attribute("YResolution", float(page.dpi));
   spec.attribute("ResolutionUnit", "in");
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("Software", "stipple");
-  spec.attribute("png:compressionLevel", 6);
+  spec.attribute("png:compressionLevel", kPngCompressionLevel);
+  spec.attribute("png:filter", kPngFilter);
   spec.attribute("Compression", "zip");
   if (!out->open(file.string(), spec)) throw RenderError(out->geterror());
   if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
     throw RenderError(out->geterror());
 }
 
-// A fixed-point number with up to `decimals` digits, trailing zeros dropped.
-void put_number(std::string& out, double v, int decimals = 3) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  char* end = res.ptr;
-  if (std::find(buf, end, '.') != end) {
-    while (end[-1] == '0') --end;
-    if (end[-1] == '.') --end;
+// Buffered output for the SVG writer: numbers go straight into the buffer (no std::string or
+// stream per dot), and the buffer goes to the file in 1 MB writes.
+class SvgStream {
+ public:
+  explicit SvgStream(const fs::path& file) : f_(std::fopen(file.c_str(), "wb"), std::fclose) {
+    if (!f_) throw RenderError("cannot open for writing");
   }
-  if (end - buf == 2 && buf[0] == '-' && buf[1] == '0') {  // "-0"
-    out += '0';
-    return;
+
+  SvgStream& operator<<(std::string_view s) {
+    if (s.size() > kCapacity - n_) {
+      flush();
+      if (s.size() > kCapacity) return write(s.data(), s.size()), *this;
+    }
+    std::memcpy(buf_.get() + n_, s.data(), s.size());
+    n_ += s.size();
+    return *this;
   }
-  out.append(buf, end);
-}
+  SvgStream& operator<<(char c) { return *this << std::string_view(&c, 1); }
+
+  // A fixed-point number with `decimals` (3 or 4) digits, trailing zeros dropped, no "-0".
+  void number(double v, int decimals = 3) {
+    if (kCapacity - n_ < 32) flush();
+    char* p = buf_.get() + n_;
+    const double scale = decimals == 4 ? 1e4 : 1e3;
+    const double q = std::round(v * scale);
+    if (!(std::abs(q) < 9e15)) {  // outside the page by far (or not finite): let to_chars say
+      n_ = std::size_t(std::to_chars(p, p + 32, v, std::chars_format::general, 10).ptr -
+                       buf_.get());
+      return;
+    }
+    std::int64_t i = std::int64_t(q);
+    if (i < 0) {
+      *p++ = '-';
+      i = -i;
+    }
+    const std::int64_t unit = decimals == 4 ? 10'000 : 1'000;
+    p = std::to_chars(p, p + 20, i / unit).ptr;
+    std::int64_t frac = i % unit;
+    if (frac) {
+      *p++ = '.';
+      for (std::int64_t d = unit / 10; frac; d /= 10) {
+        *p++ = char('0' + frac / d);
+        frac %= d;
+      }
+    }
+    n_ = std::size_t(p - buf_.get());
+  }
+
+  // `s` with the XML special characters escaped; characters XML 1.0 cannot hold are dropped.
+  void text(std::string_view s) {
+    for (const char ch : s) {
+      const unsigned char c = static_cast<unsigned char>(ch);
+      switch (c) {
+        case '&': *this << "&amp;"; break;
+        case '<': *this << "&lt;"; break;
+        case '>': *this << "&gt;"; break;
+        case '"': *this << "&quot;"; break;
+        case '\r': *this << "&#13;"; break;  // a raw CR would be normalized away
+        default:
+          if (c >= 0x20 || c == '\n' || c == '\t') *this << ch;
+      }
+    }
+  }
+
+  void close() {
+    flush();
+    if (std::fflush(f_.get()) != 0 || std::ferror(f_.get())) throw RenderError("write failed");
+    if (std::fclose(f_.release()) != 0) throw RenderError("write failed");
+  }
+
+ private:
+  static constexpr std::size_t kCapacity = 1 << 20;
+
+  void write(const char* data, std::size_t size) {
+    if (size && std::fwrite(data, 1, size, f_.get()) != size)
+      throw RenderError("write failed (disk full?)");
+  }
+  void flush() {
+    write(buf_.get(), n_);
+    n_ = 0;
+  }
+
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> f_;
+  std::unique_ptr<char[]> buf_{new char[kCapacity]};
+  std::size_t n_ = 0;
+};
 
 std::string hex_color(const Color& c) {
   char buf[8];
-  auto byte = [](double v) { return int(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", to_byte(c.r), to_byte(c.g), to_byte(c.b));
   return buf;
 }
 
-void write_svg(const Drawing& drawing, const Page& page, const fs::path& file) {
-  std::unique_ptr<std::FILE, decltype(&std::fclose)> f(std::fopen(file.c_str(), "wb"),
-                                                       std::fclose);
-  if (!f) throw RenderError("cannot open for writing");
-  std::string buf;
-  buf.reserve(1 << 20);
-  auto flush = [&] {
-    if (!buf.empty() && std::fwrite(buf.data(), 1, buf.size(), f.get()) != buf.size())
-      throw RenderError("write failed (disk full?)");
-    buf.clear();
-  };
+void write_svg(const Drawing& drawing, const Page& page, const fs::path& file,
+               const SvgOptions& options) {
+  SvgStream out(file);
   const Placement pl = place(drawing, page);
-  auto px = [&](double x) { return pl.offset_x_mm + pl.scale_mm * x; };
-  auto py = [&](double y) { return pl.offset_y_mm + pl.scale_mm * y; };
+  const InkGroups groups = group_by_ink(drawing, page);
+  const bool strokes = options.mode == SvgDotMode::strokes;
+  const double pen = options.pen_width_mm;
 
-  buf += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  buf += "<svg xmlns=\"http://www.w3.org/2000/svg\" "
-         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"";
-  put_number(buf, page.width_mm);
-  buf += "mm\" height=\"";
-  put_number(buf, page.height_mm);
-  buf += "mm\" viewBox=\"0 0 ";
-  put_number(buf, page.width_mm);
-  buf += ' ';
-  put_number(buf, page.height_mm);
-  buf += "\">\n";
-  // Paper that is not white is drawn as a locked background layer (plotters skip it).
-  if (!(page.paper == Color{1, 1, 1})) {
-    buf += "<g inkscape:groupmode=\"layer\" inkscape:label=\"paper\" id=\"paper\" "
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+         "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" "
+         "width=\"";
+  out.number(page.width_mm);
+  out << "mm\" height=\"";
+  out.number(page.height_mm);
+  out << "mm\" viewBox=\"0 0 ";
+  out.number(page.width_mm);
+  out << ' ';
+  out.number(page.height_mm);
+  out << "\">\n";
+  if (!drawing.metadata.empty()) {
+    out << "<metadata>\n";
+    for (const auto& [key, value] : drawing.metadata) {
+      out << "<stipple:entry xmlns:stipple=\"urn:stipple:metadata\" key=\"";
+      out.text(key);
+      out << "\">";
+      out.text(value);
+      out << "</stipple:entry>\n";
+    }
+    out << "</metadata>\n";
+  }
+  // Paper that is not white is drawn as a locked background layer (plotters skip it); the
+  // plotter mode has no fills at all, so it has no paper either.
+  if (!page.transparent_paper && !strokes && !(page.paper == Color{1, 1, 1})) {
+    out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"paper\" id=\"paper\" "
            "sodipodi:insensitive=\"true\" "
            "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\">"
-           "<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\"" +
-           hex_color(page.paper) + "\"/></g>\n";
+           "<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\""
+        << hex_color(page.paper) << "\"/></g>\n";
   }
-  buf += "<g inkscape:groupmode=\"layer\" inkscape:label=\"dots\" id=\"dots\" fill=\"" +
-         hex_color(page.ink) + "\" stroke=\"none\">\n";
-  for (const Dot& d : drawing.dots) {
-    buf += "<circle cx=\"";
-    put_number(buf, px(d.x));
-    buf += "\" cy=\"";
-    put_number(buf, py(d.y));
-    buf += "\" r=\"";
-    put_number(buf, pl.scale_mm * d.radius, 4);
-    buf += "\"/>\n";
-    if (buf.size() > (1 << 20) - 256) flush();
+
+  auto paint = [&](const Color& c) {
+    if (strokes) {
+      out << "fill=\"none\" stroke=\"" << hex_color(c) << "\" stroke-width=\"";
+      out.number(pen, 4);
+      out << "\" stroke-linecap=\"round\"";
+    } else {
+      out << "fill=\"" << hex_color(c) << "\" stroke=\"none\"";
+    }
+  };
+  auto dots = [&](std::span<const std::size_t> indices) {
+    for (const std::size_t i : indices) {
+      const Dot& d = drawing.dots[i];
+      const double x = pl.offset_x_mm + pl.scale_mm * d.x;
+      const double y = pl.offset_y_mm + pl.scale_mm * d.y;
+      const double r = pl.scale_mm * d.radius;
+      if (strokes) {
+        const double length = std::max(0.0, 2 * r - pen);
+        out << "<path d=\"M";
+        out.number(x - 0.5 * length);
+        out << ' ';
+        out.number(y);
+        out << 'h';
+        out.number(length);
+        out << "\"/>\n";
+      } else if (drawing.shape == DotShape::square) {
+        out << "<rect x=\"";
+        out.number(x - r, 4);
+        out << "\" y=\"";
+        out.number(y - r, 4);
+        out << "\" width=\"";
+        out.number(2 * r, 4);
+        out << "\" height=\"";
+        out.number(2 * r, 4);
+        out << "\"/>\n";
+      } else {
+        out << "<circle cx=\"";
+        out.number(x);
+        out << "\" cy=\"";
+        out.number(y);
+        out << "\" r=\"";
+        out.number(r, 4);
+        out << "\"/>\n";
+      }
+    }
+  };
+
+  if (options.layer_per_ink) {
+    for (std::size_t k = 0; k < groups.inks.size(); ++k) {
+      out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"";
+      out.text(groups.inks[k].name);
+      out << "\" id=\"ink" << std::to_string(k) << "\" ";
+      paint(groups.inks[k].color);
+      out << ">\n";
+      dots(groups.dots_of(k));
+      out << "</g>\n";
+    }
+  } else if (groups.inks.size() == 1) {
+    out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"dots\" id=\"dots\" ";
+    paint(groups.inks[0].color);
+    out << ">\n";
+    dots(groups.dots_of(0));
+    out << "</g>\n";
+  } else {
+    out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"dots\" id=\"dots\">\n";
+    for (std::size_t k = 0; k < groups.inks.size(); ++k) {
+      out << "<g inkscape:label=\"";
+      out.text(groups.inks[k].name);
+      out << "\" ";
+      paint(groups.inks[k].color);
+      out << ">\n";
+      dots(groups.dots_of(k));
+      out << "</g>\n";
+    }
+    out << "</g>\n";
   }
-  buf += "</g>\n";
-  buf += "<g inkscape:groupmode=\"layer\" inkscape:label=\"edges\" id=\"edges\" fill=\"none\" "
-         "stroke=\"" +
-         hex_color(page.ink) + "\" stroke-width=\"";
-  put_number(buf, pl.scale_mm * drawing.stroke_width, 4);
-  buf += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+
+  out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"edges\" id=\"edges\" fill=\"none\" "
+         "stroke=\""
+      << hex_color(page.ink) << "\" stroke-width=\"";
+  out.number(pl.scale_mm * drawing.stroke_width, 4);
+  out << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
   for (const Stroke& s : drawing.strokes) {
     if (s.size() < 2) continue;
-    buf += "<polyline points=\"";
+    out << "<polyline points=\"";
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (i) buf += ' ';
-      put_number(buf, px(s[i].x));
-      buf += ',';
-      put_number(buf, py(s[i].y));
+      if (i) out << ' ';
+      out.number(pl.offset_x_mm + pl.scale_mm * s[i].x);
+      out << ',';
+      out.number(pl.offset_y_mm + pl.scale_mm * s[i].y);
     }
-    buf += "\"/>\n";
-    if (buf.size() > (1 << 20) - 256) flush();
+    out << "\"/>\n";
   }
-  buf += "</g>\n</svg>\n";
-  flush();
-  if (std::fflush(f.get()) != 0 || std::ferror(f.get())) throw RenderError("write failed");
-  if (std::fclose(f.release()) != 0) throw RenderError("write failed");
+  out << "</g>\n</svg>\n";
+  out.close();
 }
 
 void write_pdf(const Drawing& drawing, const Page& page, const fs::path& file) {
@@ -228,10 +537,15 @@ void write_pdf(const Drawing& drawing, const Page& page, const fs::path& file) {
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
                                  "2000-01-01T00:00:00Z");
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "stipple");
+  // Cairo 1.16 has no custom keys: the whole metadata goes in the Subject, as TOML.
+  if (!drawing.metadata.empty()) {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT,
+                                   metadata_toml(drawing).c_str());
+  }
   {
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
                                                           cairo_destroy);
-    draw_cairo(cr.get(), drawing, page, kPointsPerMm);
+    draw_cairo(cr.get(), drawing, page, group_by_ink(drawing, page), kPointsPerMm, set_rgb);
     check_cairo(cairo_status(cr.get()), "cannot draw");
   }
   cairo_surface_finish(surface.get());
@@ -259,11 +573,15 @@ RasterSize raster_size(const Page& page) {
 }
 
 void write_drawing(const Drawing& drawing, const Page& page, const fs::path& file,
-                   OutputFormat format) {
+                   OutputFormat format, const SvgOptions& svg) {
   validate(drawing, page);
   switch (format) {
     case OutputFormat::raster: write_raster(drawing, page, file); break;
-    case OutputFormat::svg: write_svg(drawing, page, file); break;
+    case OutputFormat::svg:
+      if (!(std::isfinite(svg.pen_width_mm) && svg.pen_width_mm > 0 && svg.pen_width_mm <= 100))
+        throw RenderError("the pen width must be in (0, 100] mm");
+      write_svg(drawing, page, file, svg);
+      break;
     case OutputFormat::pdf: write_pdf(drawing, page, file); break;
   }
 }

@@ -90,7 +90,10 @@ class RenderError : public std::runtime_error {
 };
 
 /// Throws RenderError unless the page sides are finite and > 0 and at most 10 m, dpi is
-/// finite and in [1, 10000], and the drawing has positive finite sides.
+/// finite and in [1, 10000], the margin is finite, >= 0 and less than half of each side, the
+/// drawing has positive finite sides, every Dot::ink indexes Drawing::inks (0 when it is
+/// empty), and every metadata key is 1 to 79 printable ASCII characters without spaces (what
+/// a PNG text chunk's keyword allows).
 void validate(const Drawing& drawing, const Page& page);
 
 }  // namespace stipple::renderer

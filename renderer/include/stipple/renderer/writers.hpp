@@ -27,13 +27,26 @@ RasterSize raster_size(const Page& page);
 
 /// Writes `drawing` on `page` to `file` in `format`; for raster formats the file's extension
 /// picks the OpenImageIO writer (so a temporary file must keep the target's extension).
-/// Guarantees, for the same inputs, byte-identical files (no dates, no random ids):
-///  - raster: antialiased (Cairo), 8-bit RGB, the DPI recorded (PNG pHYs, TIFF resolution);
-///  - SVG: streamed, width/height in mm with a viewBox in mm, an Inkscape layer "dots" of
-///    <circle> elements in the drawing's order, a layer "edges" of <polyline> elements;
-///  - PDF: the physical page size, vector dots filled in paths of at most 2000 dots.
-/// Throws RenderError on any failure (the caller removes the partial file).
+/// Guarantees, for the same inputs, byte-identical files (no dates, no random ids). In every
+/// format the dots are drawn grouped by ink, ink 0 first, each group in the drawing's order,
+/// then the edge strokes in Page::ink; squares are axis-aligned of side 2 radius.
+///  - raster: antialiased (Cairo), 8 bits, the DPI recorded (PNG pHYs, TIFF resolution);
+///    1 channel when every color on the page and the paper are gray, else RGB, plus alpha
+///    (0 where nothing is drawn) on a transparent paper (RGBA-less formats: RenderError);
+///    each metadata pair a text attribute (PNG tEXt/zTXt chunk named by the key), and for
+///    formats other than PNG also the whole metadata as TOML in the ImageDescription;
+///  - SVG: streamed, width/height in mm with a viewBox in mm, numbers in mm with 3 decimals
+///    (4 for sizes), a <metadata> element of <stipple:entry key="..."> (XML-escaped values);
+///    a locked "paper" layer unless the paper is white or transparent or the mode is strokes;
+///    the dots in an Inkscape layer "dots" (one <g> per ink when there are several), or with
+///    `svg.layer_per_ink` one layer per ink labeled by its name; circles mode: <circle> or
+///    <rect> fills; strokes mode: one <path> per dot, a horizontal segment centered on it of
+///    length max(0, 2 radius - pen width), round caps, no fills; a layer "edges" of <polyline>;
+///  - PDF: the physical page size, vector dots filled in paths of at most 2000 dots, no
+///    background on a transparent paper, the metadata as TOML in the Subject entry.
+/// Throws RenderError on any failure, including validate()'s and a pen width outside
+/// (0, 100] mm for SVG (the caller removes the partial file).
 void write_drawing(const Drawing& drawing, const Page& page, const std::filesystem::path& file,
-                   OutputFormat format);
+                   OutputFormat format, const SvgOptions& svg = {});
 
 }  // namespace stipple::renderer
