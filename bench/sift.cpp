@@ -9,6 +9,7 @@
 #include <complex>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ namespace {
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// CPU time of this thread: the machine the figures come from is shared and loaded, and both
+// MPS and sifting run on the calling thread only, so their ratio is comparable across loads.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 // N r^2 / area over the interior, `margin` away from the border (the border has its own
@@ -92,7 +101,7 @@ void camera() {
 }
 
 void speed(bool quick) {
-  std::printf("== speed (constant r = 1, one thread) ==\n");
+  std::printf("== speed (constant r = 1, one thread; times are this thread's CPU seconds) ==\n");
   std::printf("%9s %9s %9s %9s %12s %10s %10s %10s\n", "N", "MPS s", "sift s", "sift/MPS",
               "sift pts/s", "us/point", "bytes/pt", "fewer");
   const std::vector<double> sizes =
@@ -100,19 +109,24 @@ void speed(bool quick) {
   for (double n : sizes) {
     const double side = std::sqrt(n / 0.7);
     ConstantSizing field(Domain{side, side}, 1);
-    double t0 = now_seconds();
+    double t0 = cpu_seconds();
     auto in = maximal_poisson_disk_sample(field, {});
-    const double t_mps = now_seconds() - t0;
+    const double t_mps = cpu_seconds() - t0;
     const std::size_t base = bench::reset_peak();
-    t0 = now_seconds();
+    t0 = cpu_seconds();
     SiftStats stats;
     const auto out = sift(in, field, {}, &stats);
-    const double t_sift = now_seconds() - t0;
+    const double t_sift = cpu_seconds() - t0;
     // Peak while sifting, beyond the input already held, less the output that is returned.
     const double bytes = double(bench::peak_bytes.load() - base) / double(in.size());
     std::printf("%9zu %9.2f %9.2f %9.2f %12.0f %10.3f %10.0f %9.1f%%\n", in.size(), t_mps, t_sift,
                 t_sift / t_mps, double(in.size()) / t_sift, 1e6 * t_sift / double(in.size()), bytes,
                 100.0 * (1 - double(out.size()) / double(in.size())));
+    std::printf(
+        "%9s pairs tried %.2f per point, replaced %.1f%%, passes %zu\n", "",
+        double(stats.pairs_tried) / double(in.size()),
+        100.0 * double(stats.pairs_replaced) / double(std::max<std::size_t>(1, stats.pairs_tried)),
+        stats.passes);
   }
   std::printf("\n");
 }

@@ -339,12 +339,22 @@ class Sifter {
     }
   }
 
-  void add_corner(double x, double y) {
+  // Adds a corner; returns false when it proves that no replacement can exist: two corners
+  // at least 2 r_max apart cannot both lie within r(o) <= r_max of one o. About 9 in 10 tried
+  // pairs fail this way, so corners are computed cheapest first and the pair is dropped at the
+  // first such corner instead of after all of them. The threshold is the cover margin's own
+  // bound (both distances < r sqrt(1 - margin)), so this rejects only what judge() would.
+  bool add_corner(double x, double y) {
+    for (const Vec& c : corners_) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
     corners_.push_back({x, y});
     box_x0_ = std::min(box_x0_, x);
     box_x1_ = std::max(box_x1_, x);
     box_y0_ = std::min(box_y0_, y);
     box_y1_ = std::max(box_y1_, y);
+    return true;
   }
 
   // Whether a disk of N other than `skip_a` and `skip_b` strictly covers x.
@@ -361,11 +371,17 @@ class Sifter {
   // the crossings of its edges with the circles, and the circle-circle intersections inside
   // it, each kept when no other disk of N covers it. Together with the farthest-point test of
   // `judge` these are every point where |x - o| can be largest over the void.
-  void add_cell_void(const std::vector<Vec>& cell) {
+  // Returns false as soon as add_corner proves the pair cannot be replaced.
+  bool add_cell_void(const std::vector<Vec>& cell) {
     const std::size_t m = cell.size();
     for (const Vec& v : cell) {
-      if (!covered_by_near(v, kNoIndex, kNoIndex)) add_corner(v.x, v.y);
+      if (!covered_by_near(v, kNoIndex, kNoIndex) && !add_corner(v.x, v.y)) return false;
     }
+    return true;
+  }
+
+  bool add_edge_crossings(const std::vector<Vec>& cell) {
+    const std::size_t m = cell.size();
     for (std::size_t i = 0; i < m; ++i) {
       const Vec& a = cell[i];
       const Vec& b = cell[i + 1 == m ? 0 : i + 1];
@@ -385,32 +401,20 @@ class Sifter {
         for (double t : roots) {
           if (!(t >= 0 && t <= 1)) continue;
           const Vec x{a.x + t * dx, a.y + t * dy};
-          if (!covered_by_near(x, k.index, kNoIndex)) add_corner(x.x, x.y);
+          if (!covered_by_near(x, k.index, kNoIndex) && !add_corner(x.x, x.y)) return false;
         }
       }
     }
+    return true;
+  }
+
+  bool add_circle_crossings(const std::vector<Vec>& cell) {
     for (std::size_t i = 0; i < near_.size(); ++i) {
-      const LocalDisk& k = near_[i];
-      const double rk = std::sqrt(k.r2);
       for (std::size_t j = i + 1; j < near_.size(); ++j) {
-        const LocalDisk& l = near_[j];
-        const double ex = l.x - k.x, ey = l.y - k.y;
-        const double d2 = ex * ex + ey * ey;
-        const double rl = std::sqrt(l.r2);
-        if (d2 >= (rk + rl) * (rk + rl) || d2 <= (rk - rl) * (rk - rl)) continue;
-        const double d = std::sqrt(d2);
-        const double along = (d2 + k.r2 - l.r2) / (2 * d);
-        const double h = std::sqrt(std::max(0.0, k.r2 - along * along));
-        const double ux = ex / d, uy = ey / d;
-        const double bx = k.x + along * ux, by = k.y + along * uy;
-        for (double sign : {1.0, -1.0}) {
-          const Vec x{bx - sign * h * uy, by + sign * h * ux};
-          if (inside_convex(cell, 0, m, x, tolerance_) && !covered_by_near(x, k.index, l.index)) {
-            add_corner(x.x, x.y);
-          }
-        }
+        if (!add_crossings(near_[i], near_[j], &cell)) return false;
       }
     }
+    return true;
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
@@ -546,14 +550,19 @@ class Sifter {
     return false;
   }
 
+  // N into near_, and into ring_ the pairs of N consecutive around p or q (the pairs whose
+  // circles' crossing is most likely a corner: the paper's L_pq).
   void gather_neighbours(std::uint32_t p, std::uint32_t q) {
     near_.clear();
-    auto add = [&](std::uint32_t i) {
-      if (i == p || i == q) return;
-      for (const LocalDisk& d : near_) {
-        if (d.index == i) return;
+    ring_.clear();
+    constexpr std::uint32_t kNone = kNoIndex;
+    auto add = [&](std::uint32_t i) -> std::uint32_t {
+      if (i == p || i == q) return kNone;
+      for (std::uint32_t j = 0; j < near_.size(); ++j) {
+        if (near_[j].index == i) return j;
       }
       near_.push_back(local_disk(i));
+      return static_cast<std::uint32_t>(near_.size() - 1);
     };
     if (rt_.dimension() < 2) {
       for (std::uint32_t i = 0; i < samples_.size(); ++i) {
@@ -563,10 +572,51 @@ class Sifter {
     }
     for (std::uint32_t c : {p, q}) {
       Rt::Vertex_circulator v = rt_.incident_vertices(handles_[c]), end = v;
+      std::uint32_t first = kNone, previous = kNone;
       do {
-        if (!rt_.is_infinite(v)) add(v->info().index);
+        const std::uint32_t j = rt_.is_infinite(v) ? kNone : add(v->info().index);
+        if (first == kNone && previous == kNone) first = j;
+        if (j != kNone && previous != kNone) ring_.push_back({previous, j});
+        previous = j;
       } while (++v != end);
+      if (first != kNone && previous != kNone && first != previous) {
+        ring_.push_back({previous, first});
+      }
     }
+  }
+
+  // The crossings of the circles of ring_ pairs that are void corners; false as soon as
+  // add_corner rejects. A cheap first pass: most rejected pairs are rejected here.
+  bool add_ring_crossings() {
+    for (const auto& [a, b] : ring_) {
+      if (!add_crossings(near_[a], near_[b], nullptr)) return false;
+    }
+    return true;
+  }
+
+  // The crossings of circles k and l that are void corners (inside `cell`, or inside either
+  // pair cell when `cell` is null, and covered by no other disk of N).
+  bool add_crossings(const LocalDisk& k, const LocalDisk& l, const std::vector<Vec>* cell) {
+    const double rk = std::sqrt(k.r2);
+    const double ex = l.x - k.x, ey = l.y - k.y;
+    const double d2 = ex * ex + ey * ey;
+    const double rl = std::sqrt(l.r2);
+    if (d2 >= (rk + rl) * (rk + rl) || d2 <= (rk - rl) * (rk - rl)) return true;
+    const double d = std::sqrt(d2);
+    const double along = (d2 + k.r2 - l.r2) / (2 * d);
+    const double h = std::sqrt(std::max(0.0, k.r2 - along * along));
+    const double ux = ex / d, uy = ey / d;
+    const double bx = k.x + along * ux, by = k.y + along * uy;
+    for (double sign : {1.0, -1.0}) {
+      const Vec x{bx - sign * h * uy, by + sign * h * ux};
+      const bool inside = cell ? inside_convex(*cell, 0, cell->size(), x, tolerance_)
+                               : inside_convex(cell_p_, 0, cell_p_.size(), x, tolerance_) ||
+                                     inside_convex(cell_q_, 0, cell_q_.size(), x, tolerance_);
+      if (inside && !covered_by_near(x, k.index, l.index) && !add_corner(x.x, x.y)) {
+        return false;
+      }
+    }
+    return true;
   }
 
   enum class Outcome { kept, replaced, removed };
@@ -583,8 +633,27 @@ class Sifter {
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     tolerance_ = kInsideTolerance * (sp.r + sq.r);
-    add_cell_void(cell_p_);
-    add_cell_void(cell_q_);
+    double r_max = constant_radius_;
+    if (r_max == 0) {
+      // o is only accepted inside cell(p) ∪ cell(q), which lies in the disks' boxes.
+      const Box box{std::max(0.0, std::min(sp.x - sp.r, sq.x - sq.r)),
+                    std::max(0.0, std::min(sp.y - sp.r, sq.y - sq.r)),
+                    std::min(domain_.width, std::max(sp.x + sp.r, sq.x + sq.r)),
+                    std::min(domain_.height, std::max(sp.y + sp.r, sq.y + sq.r))};
+      r_max = field_.radius_range(box).max;
+    }
+    reach2_ = 4 * r_max * r_max * (1 - kCoverMargin);
+    // Likeliest corners first, so that most pairs are rejected early; the ring's corners are
+    // a subset of the full set, which is recomputed from scratch for pairs that pass.
+    if (!add_ring_crossings()) return Outcome::kept;
+    corners_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    if (!add_cell_void(cell_p_) || !add_cell_void(cell_q_) || !add_edge_crossings(cell_p_) ||
+        !add_edge_crossings(cell_q_) || !add_circle_crossings(cell_p_) ||
+        !add_circle_crossings(cell_q_)) {
+      return Outcome::kept;
+    }
     Vec o{};
     bool replace_by_nothing = corners_.empty();  // the pair covers nothing alone
     if (!replace_by_nothing) {
@@ -628,9 +697,11 @@ class Sifter {
   // Scratch of one pair, reused so that a pair allocates nothing once warm.
   Vec origin_;
   std::vector<LocalDisk> near_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ring_;  // positions in near_
   std::vector<Vec> cell_p_, cell_q_, clip_out_, corners_, hull_, hull_out_;
   std::vector<double> side_;
   double tolerance_ = 0;  // for point-in-cell tests of void points, relative to the radii
+  double reach2_ = 0;     // corners this far apart (squared) cannot be covered by one disk
   std::vector<Square> squares_, children_;
   double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
