@@ -586,16 +586,37 @@ class Sifter {
   }
 
   // The crossings of the circles of ring_ pairs that are void corners; false as soon as
-  // add_corner rejects. A cheap first pass: most rejected pairs are rejected here.
-  bool add_ring_crossings() {
+  // add_corner rejects. A cheap first pass, before any cell is computed: most rejected pairs
+  // are rejected here.
+  bool add_ring_crossings(const LocalDisk& dp, const LocalDisk& dq) {
+    ring_p_ = &dp;
+    ring_q_ = &dq;
     for (const auto& [a, b] : ring_) {
       if (!add_crossings(near_[a], near_[b], nullptr)) return false;
     }
     return true;
   }
 
-  // The crossings of circles k and l that are void corners (inside `cell`, or inside either
-  // pair cell when `cell` is null, and covered by no other disk of N).
+  // Whether x, a point covered by no disk of N, lies in cell(p) ∪ cell(q) (clipped to the
+  // domain), without the cells: all of p's and q's power-diagram neighbours are in N, so with
+  // pow_k(x) >= 0 for every k in N, x is in one of the two cells iff pow_p(x) <= 0 or
+  // pow_q(x) <= 0, i.e. iff it lies in D_p ∪ D_q. Tolerant like the cell tests of the full
+  // pass, so that the ring's corners are (up to rounding) a subset of the full set.
+  bool in_pair_region(const Vec& x) const {
+    if (x.x < -origin_.x - tolerance_ || x.y < -origin_.y - tolerance_ ||
+        x.x > domain_.width - origin_.x + tolerance_ ||
+        x.y > domain_.height - origin_.y + tolerance_) {
+      return false;
+    }
+    for (const LocalDisk* c : {ring_p_, ring_q_}) {
+      const double dx = x.x - c->x, dy = x.y - c->y;
+      if (dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance)) return true;
+    }
+    return false;
+  }
+
+  // The crossings of circles k and l that are void corners (covered by no other disk of N and
+  // inside `cell`, or inside either pair cell when `cell` is null).
   bool add_crossings(const LocalDisk& k, const LocalDisk& l, const std::vector<Vec>* cell) {
     const double rk = std::sqrt(k.r2);
     const double ex = l.x - k.x, ey = l.y - k.y;
@@ -609,12 +630,10 @@ class Sifter {
     const double bx = k.x + along * ux, by = k.y + along * uy;
     for (double sign : {1.0, -1.0}) {
       const Vec x{bx - sign * h * uy, by + sign * h * ux};
-      const bool inside = cell ? inside_convex(*cell, 0, cell->size(), x, tolerance_)
-                               : inside_convex(cell_p_, 0, cell_p_.size(), x, tolerance_) ||
-                                     inside_convex(cell_q_, 0, cell_q_.size(), x, tolerance_);
-      if (inside && !covered_by_near(x, k.index, l.index) && !add_corner(x.x, x.y)) {
-        return false;
+      if (cell ? !inside_convex(*cell, 0, cell->size(), x, tolerance_) : !in_pair_region(x)) {
+        continue;
       }
+      if (!covered_by_near(x, k.index, l.index) && !add_corner(x.x, x.y)) return false;
     }
     return true;
   }
@@ -627,8 +646,6 @@ class Sifter {
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
     gather_neighbours(p, q);
     const LocalDisk dp = local_disk(p), dq = local_disk(q);
-    owner_cell(dp, dq, cell_p_);
-    owner_cell(dq, dp, cell_q_);
     corners_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
@@ -645,7 +662,9 @@ class Sifter {
     reach2_ = 4 * r_max * r_max * (1 - kCoverMargin);
     // Likeliest corners first, so that most pairs are rejected early; the ring's corners are
     // a subset of the full set, which is recomputed from scratch for pairs that pass.
-    if (!add_ring_crossings()) return Outcome::kept;
+    if (!add_ring_crossings(dp, dq)) return Outcome::kept;
+    owner_cell(dp, dq, cell_p_);
+    owner_cell(dq, dp, cell_q_);
     corners_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
@@ -698,6 +717,8 @@ class Sifter {
   Vec origin_;
   std::vector<LocalDisk> near_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ring_;  // positions in near_
+  const LocalDisk* ring_p_ = nullptr;                          // the pair, for in_pair_region
+  const LocalDisk* ring_q_ = nullptr;
   std::vector<Vec> cell_p_, cell_q_, clip_out_, corners_, hull_, hull_out_;
   std::vector<double> side_;
   double tolerance_ = 0;  // for point-in-cell tests of void points, relative to the radii
