@@ -59,6 +59,7 @@ constexpr double kInsideTolerance = 1e-9;  // relative, for point-in-polygon of 
 constexpr int kMaxLevels = 14;  // squares of side bbox / 2^14 are "tiny": give up
 constexpr std::size_t kMaxSquares = 4096;
 constexpr int kMaxSlackCandidates = 4;
+constexpr double kSweepStrip = 32;  // height of a sweep strip, in largest radii
 
 struct Vec {
   double x = 0, y = 0;
@@ -252,12 +253,20 @@ class Sifter {
         }
         std::sort(pairs.begin(), pairs.end(), by_key);
         break;
-      case PairOrder::sweep:
+      case PairOrder::sweep: {
+        // Swept in x within horizontal strips, one strip after the other: a sweep over the
+        // whole height jumps across the domain from one pair to the next, a cache miss for
+        // every vertex it touches; a strip keeps the front, and so the density, the same.
+        const double strip = kSweepStrip * field_.global_range().max;
+        const double span = 2 * domain_.width + 1;
         for (PairKey& p : pairs) {
-          p.key = samples_[p.u].x + samples_[p.v].x;
+          const Sample& a = samples_[p.u];
+          const Sample& b = samples_[p.v];
+          p.key = std::floor(0.5 * (a.y + b.y) / strip) * span + (a.x + b.x);
         }
         std::sort(pairs.begin(), pairs.end(), by_key);
         break;
+      }
       case PairOrder::random: {
         // Sorted first, so that the permutation does not depend on the triangulation's
         // internal order.
@@ -556,17 +565,25 @@ class Sifter {
     near_.clear();
     ring_.clear();
     constexpr std::uint32_t kNone = kNoIndex;
-    auto add = [&](std::uint32_t i) -> std::uint32_t {
+    auto add = [&](std::uint32_t i, Vh v) -> std::uint32_t {
       if (i == p || i == q) return kNone;
       for (std::uint32_t j = 0; j < near_.size(); ++j) {
         if (near_[j].index == i) return j;
       }
-      near_.push_back(local_disk(i));
+      if (v == Vh()) {
+        near_.push_back(local_disk(i));
+      } else {
+        // From the vertex, which is in cache already: samples_ is in input order, so reading
+        // it here was a cache miss per neighbour. The weight is exactly r^2 (see build()).
+        const WeightedPoint& w = v->point();
+        const double x = w.x() - origin_.x, y = w.y() - origin_.y, r2 = w.weight();
+        near_.push_back({x, y, r2, x * x + y * y - r2, i});
+      }
       return static_cast<std::uint32_t>(near_.size() - 1);
     };
     if (rt_.dimension() < 2) {
       for (std::uint32_t i = 0; i < samples_.size(); ++i) {
-        if (alive_[i]) add(i);
+        if (alive_[i]) add(i, Vh());
       }
       return;
     }
@@ -574,7 +591,7 @@ class Sifter {
       Rt::Vertex_circulator v = rt_.incident_vertices(handles_[c]), end = v;
       std::uint32_t first = kNone, previous = kNone;
       do {
-        const std::uint32_t j = rt_.is_infinite(v) ? kNone : add(v->info().index);
+        const std::uint32_t j = rt_.is_infinite(v) ? kNone : add(v->info().index, v);
         if (first == kNone && previous == kNone) first = j;
         if (j != kNone && previous != kNone) ring_.push_back({previous, j});
         previous = j;

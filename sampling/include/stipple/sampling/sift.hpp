@@ -17,7 +17,8 @@ namespace stipple {
 enum class PairOrder {
   shortest_first,  // shortest regular-triangulation edges first
   random,          // a random permutation of the edges
-  sweep,           // edges in the order of their midpoints' x
+  sweep,           // edges in the order of their midpoints' x, within strips 32 r_max high
+                   // taken bottom to top (the same density as one sweep, cache-friendly)
 };
 
 /// Where, inside the region of valid replacements, the new point o is drawn.
