@@ -587,17 +587,38 @@ class Sifter {
       }
       return;
     }
-    for (std::uint32_t c : {p, q}) {
+    for (int side = 0; side < 2; ++side) {
+      const std::uint32_t c = side == 0 ? p : q;
+      const Vh other = handles_[side == 0 ? q : p];
+      std::vector<std::pair<std::uint32_t, std::uint32_t>>& list = side_ring_[side];
+      list.clear();
+      // Started at the other vertex of the pair, so that the list runs around c from one side
+      // of the edge pq to the other; its middle is the part of the ring farthest from it.
       Rt::Vertex_circulator v = rt_.incident_vertices(handles_[c]), end = v;
-      std::uint32_t first = kNone, previous = kNone;
+      do {
+        if (v == other) break;
+      } while (++v != end);
+      end = v;
+      std::uint32_t previous = kNone;
       do {
         const std::uint32_t j = rt_.is_infinite(v) ? kNone : add(v->info().index, v);
-        if (first == kNone && previous == kNone) first = j;
-        if (j != kNone && previous != kNone) ring_.push_back({previous, j});
+        if (j != kNone && previous != kNone) list.push_back({previous, j});
         previous = j;
       } while (++v != end);
-      if (first != kNone && previous != kNone && first != previous) {
-        ring_.push_back({previous, first});
+    }
+    // The two far ends first, alternating between p's side and q's: when the void is too
+    // long to be covered, as for about 9 in 10 pairs, a corner near each end rejects it.
+    const std::size_t n0 = side_ring_[0].size(), n1 = side_ring_[1].size();
+    for (std::size_t step = 0; step < std::max(n0, n1); ++step) {
+      for (int side = 0; side < 2; ++side) {
+        const auto& list = side_ring_[side];
+        const std::size_t n = list.size();
+        if (step >= n) continue;
+        // Middle out: mid, mid + 1, mid - 1, mid + 2, ...
+        const std::size_t mid = n / 2;
+        const std::size_t k = (step + 1) / 2;
+        ring_.push_back(step % 2 == 1 ? list[mid + k < n ? mid + k : mid - k]
+                                      : list[mid >= k ? mid - k : mid + k]);
       }
     }
   }
@@ -734,7 +755,8 @@ class Sifter {
   Vec origin_;
   std::vector<LocalDisk> near_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ring_;  // positions in near_
-  const LocalDisk* ring_p_ = nullptr;                          // the pair, for in_pair_region
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> side_ring_[2];
+  const LocalDisk* ring_p_ = nullptr;  // the pair, for in_pair_region
   const LocalDisk* ring_q_ = nullptr;
   std::vector<Vec> cell_p_, cell_q_, clip_out_, corners_, hull_, hull_out_;
   std::vector<double> side_;
