@@ -118,7 +118,7 @@ int run_render(RenderArgs& args) {
       }
     }
     write_atomically(target, [&](const fs::path& temporary) {
-      renderer::write_drawing(result.drawing, result.page, temporary, format);
+      renderer::write_drawing(result.drawing, result.page, temporary, format, result.svg);
     });
     progress.update(double(i + 1) / double(args.outputs.size() + 1));
   }
