@@ -33,13 +33,12 @@ void validate(const Drawing& drawing, const Page& page) {
   const std::size_t inks = std::max<std::size_t>(1, drawing.inks.size());
   for (const Dot& d : drawing.dots) {
     if (d.ink >= inks) {
-      throw RenderError("a dot uses ink " + std::to_string(d.ink) + " of " +
-                        std::to_string(inks));
+      throw RenderError("a dot uses ink " + std::to_string(d.ink) + " of " + std::to_string(inks));
     }
   }
   for (const auto& [key, value] : drawing.metadata) {
-    const bool printable = std::all_of(key.begin(), key.end(),
-                                       [](unsigned char c) { return c > 32 && c < 127; });
+    const bool printable =
+        std::all_of(key.begin(), key.end(), [](unsigned char c) { return c > 32 && c < 127; });
     if (key.empty() || key.size() > 79 || !printable) {
       throw RenderError("metadata key '" + key +
                         "' must be 1 to 79 printable ASCII characters without spaces");

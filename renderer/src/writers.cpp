@@ -59,9 +59,13 @@ InkGroups group_by_ink(const Drawing& drawing, const Page& page) {
   return g;
 }
 
-bool is_gray(const Color& c) { return c.r == c.g && c.g == c.b; }
+bool is_gray(const Color& c) {
+  return c.r == c.g && c.g == c.b;
+}
 
-std::uint8_t to_byte(double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
+std::uint8_t to_byte(double v) {
+  return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+}
 
 // The metadata as one TOML document (`"key" = value`), for formats with a single free-text
 // field: multi-line values become literal '''strings''' so a TOML preset reads as itself.
@@ -163,13 +167,16 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const Ink
   cairo_restore(cr);
 }
 
-void set_rgb(cairo_t* cr, const Color& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+void set_rgb(cairo_t* cr, const Color& c) {
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+}
 
-// zlib level and libpng filter of PNG outputs, picked with bench_writers on a 40k-dot page
-// (see the commit message for the figures): stipple pages are mostly flat paper, which level 1
-// already squeezes well, while the default level 6 with adaptive filtering costs ~4x the time.
+// zlib level and libpng filter of PNG outputs, picked with bench_writers (40k dots, 2362^2 px):
+// stipple pages are flat paper and flat ink, which level 1 without row filters already
+// squeezes well (gray: +10% bytes against level 6 with adaptive filters; RGB: -24%, the
+// filters only hurt flat colors), for a fraction of zlib's time.
 constexpr int kPngCompressionLevel = 1;
-constexpr int kPngFilter = 0x20;  // PNG_FILTER_UP
+constexpr int kPngFilter = 0x08;  // PNG_FILTER_NONE
 
 void write_raster(const Drawing& drawing, const Page& page, const fs::path& file) {
   const RasterSize size = raster_size(page);
@@ -188,17 +195,17 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     used.push_back(page.ink);
   }
   const bool transparent = page.transparent_paper;
-  const bool gray = std::all_of(used.begin(), used.end(), is_gray) &&
-                    (transparent || is_gray(page.paper));
+  const bool gray =
+      std::all_of(used.begin(), used.end(), is_gray) && (transparent || is_gray(page.paper));
   const int color_channels = gray ? 1 : 3;
   const int channels = color_channels + (transparent ? 1 : 0);
   // One color on the page: rasterize coverage only (A8, a quarter of the memory traffic) and
   // blend it with the paper while converting.
-  const bool one_color =
-      used.empty() || std::all_of(used.begin(), used.end(), [&](const Color& c) {
-        return to_byte(c.r) == to_byte(used[0].r) && to_byte(c.g) == to_byte(used[0].g) &&
-               to_byte(c.b) == to_byte(used[0].b);
-      });
+  const bool one_color = used.empty() || std::all_of(used.begin(), used.end(), [&](const Color& c) {
+                           return to_byte(c.r) == to_byte(used[0].r) &&
+                                  to_byte(c.g) == to_byte(used[0].g) &&
+                                  to_byte(c.b) == to_byte(used[0].b);
+                         });
   const cairo_format_t format = one_color     ? CAIRO_FORMAT_A8
                                 : transparent ? CAIRO_FORMAT_ARGB32
                                               : CAIRO_FORMAT_RGB24;
@@ -323,8 +330,8 @@ class SvgStream {
     const double scale = decimals == 4 ? 1e4 : 1e3;
     const double q = std::round(v * scale);
     if (!(std::abs(q) < 9e15)) {  // outside the page by far (or not finite): let to_chars say
-      n_ = std::size_t(std::to_chars(p, p + 32, v, std::chars_format::general, 10).ptr -
-                       buf_.get());
+      n_ =
+          std::size_t(std::to_chars(p, p + 32, v, std::chars_format::general, 10).ptr - buf_.get());
       return;
     }
     std::int64_t i = std::int64_t(q);
@@ -350,11 +357,21 @@ class SvgStream {
     for (const char ch : s) {
       const unsigned char c = static_cast<unsigned char>(ch);
       switch (c) {
-        case '&': *this << "&amp;"; break;
-        case '<': *this << "&lt;"; break;
-        case '>': *this << "&gt;"; break;
-        case '"': *this << "&quot;"; break;
-        case '\r': *this << "&#13;"; break;  // a raw CR would be normalized away
+        case '&':
+          *this << "&amp;";
+          break;
+        case '<':
+          *this << "&lt;";
+          break;
+        case '>':
+          *this << "&gt;";
+          break;
+        case '"':
+          *this << "&quot;";
+          break;
+        case '\r':
+          *this << "&#13;";
+          break;  // a raw CR would be normalized away
         default:
           if (c >= 0x20 || c == '\n' || c == '\t') *this << ch;
       }
@@ -576,13 +593,17 @@ void write_drawing(const Drawing& drawing, const Page& page, const fs::path& fil
                    OutputFormat format, const SvgOptions& svg) {
   validate(drawing, page);
   switch (format) {
-    case OutputFormat::raster: write_raster(drawing, page, file); break;
+    case OutputFormat::raster:
+      write_raster(drawing, page, file);
+      break;
     case OutputFormat::svg:
       if (!(std::isfinite(svg.pen_width_mm) && svg.pen_width_mm > 0 && svg.pen_width_mm <= 100))
         throw RenderError("the pen width must be in (0, 100] mm");
       write_svg(drawing, page, file, svg);
       break;
-    case OutputFormat::pdf: write_pdf(drawing, page, file); break;
+    case OutputFormat::pdf:
+      write_pdf(drawing, page, file);
+      break;
   }
 }
 
