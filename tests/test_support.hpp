@@ -67,8 +67,10 @@ inline void write_file(const std::filesystem::path& path, const std::string& con
   out << content;
 }
 
+/// A licensed photo bundled with the project (gallery/photos, copied from shared/images with
+/// its LICENSES.md), so the tests need nothing outside the repository.
 inline std::filesystem::path shared_image(const std::string& name) {
-  return std::filesystem::path(STIPPLE_SHARED_DIR) / "images" / name;
+  return std::filesystem::path(STIPPLE_SOURCE_DIR) / "gallery" / "photos" / name;
 }
 
 }  // namespace stipple::test
