@@ -310,3 +310,30 @@ TEST(Writers, GrayInksGiveOneChannel) {
 
 }  // namespace
 }  // namespace stipple::renderer
+
+namespace stipple::renderer {
+namespace {
+
+// The one-color raster path (A8 coverage) against the general one (RGB24), on tiny dots:
+// two inks that differ by one level take the general path, and must give the same tone.
+TEST(Writers, CoverageRasterAgreesWithTheColorRaster) {
+  Drawing d;
+  d.width = d.height = 100;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i)
+      d.dots.push_back({0.5 + i + 0.3 * ((i * 7 + j * 3) % 5) / 5, 0.5 + j, 0.25, 0});
+  Page page{.width_mm = 100, .height_mm = 100, .dpi = 150};  // dots of radius 0.74 px
+  TempDir dir;
+  write_drawing(d, page, dir / "a.png", OutputFormat::raster);
+  d.inks = {{"black", {0, 0, 0}}, {"almost", {1 / 255.0, 1 / 255.0, 1 / 255.0}}};
+  for (std::size_t i = 0; i < d.dots.size(); i += 2) d.dots[i].ink = 1;
+  write_drawing(d, page, dir / "b.png", OutputFormat::raster);
+  const Raster a = read_raster(dir / "a.png"), b = read_raster(dir / "b.png");
+  ASSERT_EQ(a.channels, 1);
+  ASSERT_EQ(b.channels, 1);
+  EXPECT_NEAR(a.darkness(), std::numbers::pi * 0.25 * 0.25, 0.01);
+  EXPECT_NEAR(a.darkness(), b.darkness(), 0.004);
+}
+
+}  // namespace
+}  // namespace stipple::renderer
