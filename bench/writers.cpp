@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -58,14 +59,18 @@ renderer::Drawing synthetic_drawing(int inks) {
 
 void measure(const char* label, const renderer::Drawing& drawing, const renderer::Page& page,
              const fs::path& file, const renderer::SvgOptions& svg = {}) {
-  double best = 1e9;
+  // Wall time and process CPU time (steadier on a shared machine; the writers are serial).
+  double best = 1e9, best_cpu = 1e9;
   for (int i = 0; i < 3; ++i) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu = std::clock();
     renderer::write_drawing(drawing, page, file, renderer::output_format(file), svg);
+    best_cpu = std::min(best_cpu, double(std::clock() - cpu) / CLOCKS_PER_SEC);
     best = std::min(
         best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  std::printf("  %-34s %7.3f s  %9.0f kB\n", label, best, double(fs::file_size(file)) / 1e3);
+  std::printf("  %-34s %7.3f s wall %7.3f s cpu %9.0f kB\n", label, best, best_cpu,
+              double(fs::file_size(file)) / 1e3);
 }
 
 }  // namespace
