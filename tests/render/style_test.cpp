@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "image_writer.hpp"
@@ -176,8 +177,10 @@ TEST_F(RenderStyle, InheritanceChangesOnlyTheKeysTheChildSets) {
 }
 
 TEST_F(RenderStyle, EveryOutputRecordsTheEffectiveStyleAndSeed) {
-  render("rec", "--style sepia --set sampling.seed=42 --set tone.gamma=1.3 --ink #112233");
-  const std::string svg = read_file(dir / "rec.svg");
+  render("rec", "--style sepia --set sampling.seed=42 --set tone.gamma=1.3 --ink '#112233'");
+  // The SVG writer escapes the TOML's quotes as XML requires.
+  const std::string svg =
+      std::regex_replace(read_file(dir / "rec.svg"), std::regex("&quot;"), "\"");
   for (const char* expected : {"name = \"sepia\"", "seed = 42", "gamma = 1.3",
                                "color = \"#112233\"", "halves.png", "0.1.0"}) {
     EXPECT_NE(svg.find(expected), std::string::npos) << expected;
