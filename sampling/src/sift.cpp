@@ -417,10 +417,11 @@ class Sifter {
     return true;
   }
 
-  bool add_circle_crossings(const std::vector<Vec>& cell) {
+  // All circle-circle crossings inside cell(p) or cell(q), each computed once for both.
+  bool add_circle_crossings() {
     for (std::size_t i = 0; i < near_.size(); ++i) {
       for (std::size_t j = i + 1; j < near_.size(); ++j) {
-        if (!add_crossings(near_[i], near_[j], &cell)) return false;
+        if (!add_crossings(near_[i], near_[j], Region::cells)) return false;
       }
     }
     return true;
@@ -630,7 +631,7 @@ class Sifter {
     ring_p_ = &dp;
     ring_q_ = &dq;
     for (const auto& [a, b] : ring_) {
-      if (!add_crossings(near_[a], near_[b], nullptr)) return false;
+      if (!add_crossings(near_[a], near_[b], Region::disks)) return false;
     }
     return true;
   }
@@ -653,9 +654,13 @@ class Sifter {
     return false;
   }
 
+  // Where add_crossings looks for void points: in the clipped cells (exact for any input), or
+  // in D_p ∪ D_q and the domain (the same for a maximal input; needs no cells).
+  enum class Region { cells, disks };
+
   // The crossings of circles k and l that are void corners (covered by no other disk of N and
-  // inside `cell`, or inside either pair cell when `cell` is null).
-  bool add_crossings(const LocalDisk& k, const LocalDisk& l, const std::vector<Vec>* cell) {
+  // inside `region`).
+  bool add_crossings(const LocalDisk& k, const LocalDisk& l, Region region) {
     const double rk = std::sqrt(k.r2);
     const double ex = l.x - k.x, ey = l.y - k.y;
     const double d2 = ex * ex + ey * ey;
@@ -668,9 +673,11 @@ class Sifter {
     const double bx = k.x + along * ux, by = k.y + along * uy;
     for (double sign : {1.0, -1.0}) {
       const Vec x{bx - sign * h * uy, by + sign * h * ux};
-      if (cell ? !inside_convex(*cell, 0, cell->size(), x, tolerance_) : !in_pair_region(x)) {
-        continue;
-      }
+      const bool inside = region == Region::cells
+                              ? inside_convex(cell_p_, 0, cell_p_.size(), x, tolerance_) ||
+                                    inside_convex(cell_q_, 0, cell_q_.size(), x, tolerance_)
+                              : in_pair_region(x);
+      if (!inside) continue;
       if (!covered_by_near(x, k.index, l.index) && !add_corner(x.x, x.y)) return false;
     }
     return true;
@@ -698,8 +705,10 @@ class Sifter {
       r_max = field_.radius_range(box).max;
     }
     reach2_ = 4 * r_max * r_max * (1 - kCoverMargin);
-    // Likeliest corners first, so that most pairs are rejected early; the ring's corners are
-    // a subset of the full set, which is recomputed from scratch for pairs that pass.
+    // Likeliest corners first, so that most pairs are rejected early. For a maximal input the
+    // ring's corners are a subset of the full set, which is recomputed from scratch for pairs
+    // that pass; otherwise the ring can only reject more, never accept what the full set would
+    // not.
     if (!add_ring_crossings(dp, dq)) return Outcome::kept;
     owner_cell(dp, dq, cell_p_);
     owner_cell(dq, dp, cell_q_);
@@ -707,8 +716,7 @@ class Sifter {
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     if (!add_cell_void(cell_p_) || !add_cell_void(cell_q_) || !add_edge_crossings(cell_p_) ||
-        !add_edge_crossings(cell_q_) || !add_circle_crossings(cell_p_) ||
-        !add_circle_crossings(cell_q_)) {
+        !add_edge_crossings(cell_q_) || !add_circle_crossings()) {
       return Outcome::kept;
     }
     Vec o{};
