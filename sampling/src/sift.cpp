@@ -376,13 +376,13 @@ class Sifter {
     return false;
   }
 
-  // The corners of V ∩ cell = cell \ ∪_N D_k (see the top of the file): the cell's vertices,
-  // the crossings of its edges with the circles, and the circle-circle intersections inside
-  // it, each kept when no other disk of N covers it. Together with the farthest-point test of
-  // `judge` these are every point where |x - o| can be largest over the void.
-  // Returns false as soon as add_corner proves the pair cannot be replaced.
+  // The corners of V ∩ cell = cell \ ∪_N D_k (see the top of the file): the cell's vertices
+  // (here), the crossings of its edges with the circles (add_edge_crossings) and the
+  // circle-circle intersections inside it (add_circle_crossings), each kept when no other disk
+  // of N covers it. Together with the farthest-point test of `judge` these are every point
+  // where |x - o| can be largest over the void. Each returns false as soon as add_corner
+  // proves the pair cannot be replaced.
   bool add_cell_void(const std::vector<Vec>& cell) {
-    const std::size_t m = cell.size();
     for (const Vec& v : cell) {
       if (!covered_by_near(v, kNoIndex, kNoIndex) && !add_corner(v.x, v.y)) return false;
     }
