@@ -78,6 +78,24 @@ TEST(Sift, ReducesUniformMpsByAQuarter) {
   EXPECT_GT(stats.pairs_replaced, 0u);
 }
 
+// The early rejection of pairs (two void corners 2 r_max apart) must only drop pairs that
+// cannot be replaced: rejecting too much shows as a denser result. Interior density of the
+// sweep order is about 0.514 (bench_sift density), against 0.70 for the MPS; 0.53 leaves room
+// for a small square and one seed, not for a lost fraction of the replacements.
+TEST(Sift, SweepReachesThePapersInteriorDensity) {
+  const double side = 100, r = 1, margin = 4;
+  ConstantSizing field(Domain{side, side}, r);
+  const std::vector<Sample> input = maximal_poisson_disk_sample(field, {});
+  const std::vector<Sample> out = sift(input, field);
+  std::size_t interior = 0;
+  for (const Sample& s : out) {
+    interior += s.x > margin && s.y > margin && s.x < side - margin && s.y < side - margin;
+  }
+  const double density = double(interior) * r * r / ((side - 2 * margin) * (side - 2 * margin));
+  EXPECT_LT(density, 0.53);
+  EXPECT_GT(density, 0.45);  // the limit is 0.385; far below 0.51 would mean a broken count
+}
+
 TEST(Sift, NewPointsHaveTheFieldsRadiusAndSurvivorsKeepTheirs) {
   for (const FieldCase& c : test::variable_cases()) {
     const std::vector<Sample> input = maximal_poisson_disk_sample(*c.field, {});
