@@ -206,7 +206,9 @@ TEST_F(Render, TransparentPixelsShowThePaper) {
                              " --no-edges --dpi 100");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto d = darkness(dir / "out.png", 2, 1, 0);
-  EXPECT_GT(d[0], 0.5);
+  // Black under sifted dots of 0.7 rmin reaches about 0.5 (less near the borders of the
+  // half); transparent pixels treated as black would darken the right half just as much.
+  EXPECT_GT(d[0], 0.4);
   EXPECT_LT(d[1], 0.05);
 }
 

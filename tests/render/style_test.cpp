@@ -81,7 +81,9 @@ class RenderStyle : public ::testing::Test {
     return std::size_t(std::count(text.begin(), text.end(), '\n')) - 1;
   }
 
-  static constexpr int kWidth = 160, kHeight = 80;
+  // Portrait, about A4 (1 : sqrt 2), so that the presets with a fixed A4 page (plotter) fill
+  // their page and the halves measured below are picture, not bare margin.
+  static constexpr int kWidth = 120, kHeight = 170;
   TempDir dir;
 };
 

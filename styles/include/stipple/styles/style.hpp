@@ -72,7 +72,7 @@ struct Density {
 
 struct Dots {
   /// In density.unit when absolute (0, 1000]; a fraction of r(x) when relative (0, 4].
-  double radius = 0.5;
+  double radius = 0.99;
   RadiusMode radius_mode = RadiusMode::absolute;
   /// [0, 1]: 0 draws every dot at `radius`; s scales each dot by (1 - s g), g the mapped
   /// tone at the dot, so with 1 dots shrink to nothing in white areas.
