@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct FieldCase {
   std::string name;
   std::shared_ptr<SizingField> field;
 };
+
+/// GoogleTest prints a case by its name (instead of its bytes).
+inline void PrintTo(const FieldCase& c, std::ostream* os) { *os << c.name; }
 
 /// Constant radii over domains of awkward shapes: smaller than r, thin strips, non-integer.
 inline std::vector<FieldCase> constant_cases() {
