@@ -26,8 +26,9 @@ namespace {
 struct Cell {
   double x, y;
 };
-constexpr double empty_cell = std::numeric_limits<double>::infinity();     // not covered yet
-constexpr double covered_cell = -std::numeric_limits<double>::infinity();  // inside one disk
+constexpr double empty_cell = std::numeric_limits<double>::infinity();  // still open
+// Nothing can be added anywhere in the cell (see gather_candidates): darts skip it.
+constexpr double covered_cell = -std::numeric_limits<double>::infinity();
 
 /// A square of the flat quadtree, by its top-left corner (the side is the pass's).
 struct Square {

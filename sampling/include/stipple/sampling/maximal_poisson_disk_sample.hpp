@@ -2,7 +2,11 @@
 // Variable-radius maximal Poisson-disk sampling (MPS) with the smaller-disk criterion, by the
 // flat-quadtree method of Ebeida et al. 2012: a background grid whose cells hold at most one
 // sample, dart throwing into active cells, then repeated splitting of the active squares into
-// four, dropping the children that one disk already covers, until no square is left.
+// four, dropping the children where one sample leaves nothing acceptable (every point x of the
+// child has |x - s| < min(r(x), r_s)), until no square is left. So the output is maximal in
+// the criterion's own sense, no sample can be added, which implies that the disks cover the
+// domain; in a variable field it also fills the places that a large disk covers but where a
+// small-radius sample still fits.
 
 #include <cstdint>
 #include <vector>
