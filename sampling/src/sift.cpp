@@ -80,8 +80,24 @@ struct PairKey {
   double key;
 };
 
+enum class Outcome { kept, replaced, removed };
+
 double cross(const Vec& o, const Vec& a, const Vec& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+void validate(std::span<const Sample> samples, const Domain& domain) {
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    if (!(std::isfinite(s.r) && s.r > 0)) {
+      throw InvalidArgument("sift: sample " + std::to_string(i) +
+                            " has a radius that is not finite and > 0");
+    }
+    if (!(std::isfinite(s.x) && std::isfinite(s.y) && domain.contains(s.x, s.y))) {
+      throw InvalidArgument("sift: sample " + std::to_string(i) + " lies outside the domain");
+    }
+  }
+  if (samples.size() >= kNoIndex / 2) throw InvalidArgument("sift: too many samples");
 }
 
 class Sifter {
@@ -91,17 +107,6 @@ class Sifter {
     const RadiusRange global = field.global_range();
     constant_radius_ = global.min == global.max ? global.max : 0;
     samples_.assign(input.begin(), input.end());
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      const Sample& s = samples_[i];
-      if (!(std::isfinite(s.r) && s.r > 0)) {
-        throw InvalidArgument("sift: sample " + std::to_string(i) +
-                              " has a radius that is not finite and > 0");
-      }
-      if (!(std::isfinite(s.x) && std::isfinite(s.y) && domain_.contains(s.x, s.y))) {
-        throw InvalidArgument("sift: sample " + std::to_string(i) + " lies outside the domain");
-      }
-    }
-    if (samples_.size() >= kNoIndex / 2) throw InvalidArgument("sift: too many samples");
   }
 
   std::vector<Sample> run(SiftStats& stats) {
@@ -683,8 +688,6 @@ class Sifter {
     return true;
   }
 
-  enum class Outcome { kept, replaced, removed };
-
   Outcome try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
@@ -774,14 +777,605 @@ class Sifter {
   double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
+// --- constant radius: a grid instead of the triangulation ------------------------------------
+//
+// When every disk has the same radius r (the field is constant and so are the input's radii),
+// sifting needs no triangulation. A background grid of cell side just under r / sqrt(2) holds
+// at most one sample per cell (two points in one cell are closer than r: a conflict), so
+// updating it after a replacement is two stores and a load, and the disks that can bound a
+// pair's void are found by scanning the cells within 2 r of p and q.
+//
+// The void, exactly and for any input. Removing p and q uncovers only points of D_p ∪ D_q, and
+// among those exactly the ones no disk of N = {k : |x_k - x_p| < 2r or |x_k - x_q| < 2r}
+// covers (no other disk reaches D_p ∪ D_q):
+//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
+// Its boundary is made of arcs of the circles of N ∪ {p, q} and of pieces of the rectangle's
+// sides. |x - o| is convex along a side and unimodal along a circle, so its maximum over V is
+// at a corner (a crossing of two circles, of a circle and a side, or a rectangle corner, each
+// in V) or at the farthest point of a circle from o when that point is in V; for every circle
+// of N that point is r + |x_k - o| > r away, so a valid o has none of them in V. With the
+// input conflict-free, p and q themselves lie in V, so V is never empty here.
+// o itself is drawn in D_p ∪ D_q outside every disk of N: no other disk comes within r of it.
+
+// Pseudo-angle of (x, y) in [0, 4), monotone in the true angle.
+double diamond_angle(double x, double y) {
+  if (x == 0 && y == 0) return 0;
+  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (-x + y);
+  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+}
+
+class GridSifter {
+ public:
+  GridSifter(std::vector<Sample>&& samples, double r, Domain domain, const SiftOptions& options)
+      : options_(options), domain_(domain), rng_(options.seed), r_(r), r2_(r * r),
+        samples_(std::move(samples)) {
+    reach2_ = 4 * r2_ * (1 - kCoverMargin);
+    // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
+    // from any o inside D_p ∪ D_q.
+    gather2_ = 4 * r2_ * (1 + 1e-6);
+    cell_ = r / std::sqrt(2.0) * (1 - 1e-9);
+    inv_cell_ = 1 / cell_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
+    rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
+    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
+  }
+
+  // Fills the grid; false when the grid would be too large for the input or two samples share
+  // a cell (a conflict, which the triangulation path handles).
+  bool build() {
+    const double cells = double(columns_) * double(rows_);
+    if (cells > 64.0 * double(samples_.size()) + 4096) return false;
+    grid_.assign(columns_ * rows_, Slot{});
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
+      if (s.index != kNoIndex) return false;
+      s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i)};
+    }
+    alive_.assign(samples_.size(), 1);
+    return true;
+  }
+
+  std::vector<Sample> run(SiftStats& stats) {
+    stats = {};
+    stats.points_in = samples_.size();
+    dirty_.assign(samples_.size(), 1);
+    next_dirty_.assign(samples_.size(), 0);
+    while (true) {
+      const std::size_t tried = stats.pairs_tried;
+      ++stats.passes;
+      if (options_.order == PairOrder::sweep) {
+        sweep_pass(stats);
+      } else {
+        sorted_pass(stats);
+      }
+      if (stats.pairs_tried == tried) {
+        --stats.passes;
+        break;
+      }
+      dirty_.swap(next_dirty_);
+      std::fill(next_dirty_.begin(), next_dirty_.end(), 0);
+    }
+    if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
+    std::vector<Sample> out;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  struct Slot {
+    double x = 0, y = 0;
+    std::uint32_t index = kNoIndex;
+  };
+  struct Disk {  // relative to the pair's midpoint
+    double x, y;
+    std::uint32_t index;
+    float angle;
+  };
+
+  std::size_t column_of(double x) const {
+    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_cell_)));
+  }
+  std::size_t row_of(double y) const {
+    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_cell_)));
+  }
+  std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
+
+  // Position of a cell in the sweep: strips of strip_rows_ rows bottom to top, each swept
+  // column by column from left to right, each column bottom to top.
+  std::uint64_t sweep_key(double x, double y) const {
+    const std::size_t cx = column_of(x), cy = row_of(y);
+    const std::size_t strip = cy / strip_rows_;
+    return (std::uint64_t(strip) * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
+  }
+
+  bool grid_valid() const {
+    std::size_t alive = 0, occupied = 0;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (!alive_[i]) continue;
+      ++alive;
+      const Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
+      if (s.index != i || s.x != samples_[i].x || s.y != samples_[i].y) return false;
+    }
+    for (const Slot& s : grid_) occupied += s.index != kNoIndex;
+    return alive == occupied;
+  }
+
+  // Calls f(slot) for every occupied cell meeting the box [x0, x1] x [y0, y1].
+  template <class F>
+  void for_cells(double x0, double y0, double x1, double y1, F&& f) const {
+    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
+    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        if (row[cx].index != kNoIndex) f(row[cx]);
+      }
+    }
+  }
+
+  // The partners v of u that can possibly be replaced with it (|u - v| < 2 r: both centres
+  // lie in the void), for which `take(v)` holds, in grid order.
+  template <class Take>
+  void partners(std::uint32_t u, double ux, double uy, Take&& take) {
+    partners_.clear();
+    const double reach = 2 * r_;
+    for_cells(ux - reach, uy - reach, ux + reach, uy + reach, [&](const Slot& s) {
+      if (s.index == u) return;
+      const double dx = s.x - ux, dy = s.y - uy;
+      if (dx * dx + dy * dy < reach2_ && take(s)) partners_.push_back(s);
+    });
+  }
+
+  void report(double fraction, const SiftStats& stats) {
+    if (!options_.progress) return;
+    const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
+    reported_ = std::max(reported_, std::min(0.99, f));
+    options_.progress(reported_);
+  }
+
+  void count(Outcome outcome, SiftStats& stats) {
+    ++stats.pairs_tried;
+    if (outcome == Outcome::replaced) ++stats.pairs_replaced;
+  }
+
+  // One sweep: every dirty sample in sweep order, with its partners that are clean or come
+  // later in the sweep (a pair of two dirty samples is tried once, from the first).
+  void sweep_pass(SiftStats& stats) {
+    const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
+    std::size_t visited = 0;
+    for (std::size_t strip = 0; strip < strips; ++strip) {
+      const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        for (std::size_t cy = y0; cy < y1; ++cy) {
+          const Slot su = grid_[cy * columns_ + cx];
+          const std::uint32_t u = su.index;
+          if (u == kNoIndex || !dirty_[u]) continue;
+          if (options_.progress && (++visited & 4095) == 0) {
+            report(double(cy * columns_ + cx) / double(grid_.size()), stats);
+          }
+          const std::uint64_t key = sweep_key(su.x, su.y);
+          partners(u, su.x, su.y, [&](const Slot& v) {
+            return !dirty_[v.index] || sweep_key(v.x, v.y) > key;
+          });
+          for (const Slot& v : partners_) {
+            if (!alive_[v.index]) continue;
+            count(try_pair(su, v), stats);
+            if (!alive_[u]) break;
+          }
+        }
+      }
+    }
+  }
+
+  // The other orders: all pairs with a dirty end, sorted, then tried.
+  void sorted_pass(SiftStats& stats) {
+    pairs_.clear();
+    for (std::uint32_t u = 0; u < samples_.size(); ++u) {
+      if (!alive_[u] || !dirty_[u]) continue;
+      partners(u, samples_[u].x, samples_[u].y,
+               [&](const Slot& v) { return !dirty_[v.index] || u < v.index; });
+      for (const Slot& s : partners_) {
+        pairs_.push_back({std::min(u, s.index), std::max(u, s.index), 0});
+      }
+    }
+    auto by_key = [](const PairKey& a, const PairKey& b) {
+      if (a.key != b.key) return a.key < b.key;
+      if (a.u != b.u) return a.u < b.u;
+      return a.v < b.v;
+    };
+    if (options_.order == PairOrder::shortest_first) {
+      for (PairKey& p : pairs_) {
+        const double dx = samples_[p.u].x - samples_[p.v].x;
+        const double dy = samples_[p.u].y - samples_[p.v].y;
+        p.key = dx * dx + dy * dy;
+      }
+      std::sort(pairs_.begin(), pairs_.end(), by_key);
+    } else {
+      std::sort(pairs_.begin(), pairs_.end(), by_key);
+      Rng shuffle = Rng::derive(options_.seed, 1000 + stats.passes);
+      for (std::size_t i = pairs_.size(); i > 1; --i) {
+        std::swap(pairs_[i - 1], pairs_[shuffle.below(i)]);
+      }
+    }
+    for (std::size_t i = 0; i < pairs_.size(); ++i) {
+      const PairKey& pair = pairs_[i];
+      if (options_.progress && (i & 4095) == 0) report(double(i) / double(pairs_.size()), stats);
+      if (!alive_[pair.u] || !alive_[pair.v]) continue;
+      const Sample& a = samples_[pair.u];
+      const Sample& b = samples_[pair.v];
+      count(try_pair({a.x, a.y, pair.u}, {b.x, b.y, pair.v}), stats);
+    }
+  }
+
+  // --- one pair --------------------------------------------------------------------------------
+
+  // Whether x (relative to the midpoint) may lie in the closed void: in the domain, in the
+  // closed D_p ∪ D_q and not strictly inside a disk of N other than skip_a, skip_b. Tolerant
+  // both ways, so that a point near a border counts as in the void: a corner too many only
+  // over-constrains o.
+  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
+    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
+        y > dom_y1_ + tolerance_) {
+      return false;
+    }
+    const double outer = r2_ * (1 + kInsideTolerance);
+    const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;  // q = -p
+    if (px * px + py * py > outer && qx * qx + qy * qy > outer) return false;
+    const double inner = r2_ * (1 - kInsideTolerance);
+    for (const Disk& k : near_) {
+      const double dx = x - k.x, dy = y - k.y;
+      if (dx * dx + dy * dy < inner && k.index != skip_a && k.index != skip_b) return false;
+    }
+    return true;
+  }
+
+  // See GridSifter's add_corner twin in Sifter: false when two points of the void are too far
+  // apart for one disk; p's and q's centres are in the void too and checked against.
+  bool add_corner(double x, double y) {
+    for (const Vec& c : corners_) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    corners_.push_back({x, y});
+    box_x0_ = std::min(box_x0_, x);
+    box_x1_ = std::max(box_x1_, x);
+    box_y0_ = std::min(box_y0_, y);
+    box_y1_ = std::max(box_y1_, y);
+    return true;
+  }
+
+  // The crossings of two circles of radius r centred at a and b that lie in the void.
+  bool add_crossings(const Vec& a, const Vec& b, std::uint32_t ia, std::uint32_t ib) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 >= 4 * r2_ || d2 == 0) return true;
+    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));  // half chord / d
+    const double mx = a.x + 0.5 * ex, my = a.y + 0.5 * ey;
+    if (in_void(mx - h * ey, my + h * ex, ia, ib) && !add_corner(mx - h * ey, my + h * ex)) {
+      return false;
+    }
+    if (in_void(mx + h * ey, my - h * ex, ia, ib) && !add_corner(mx + h * ey, my - h * ex)) {
+      return false;
+    }
+    return true;
+  }
+
+  // The crossings of circle c with the rectangle's sides, and the rectangle's corners, that
+  // lie in the void.
+  bool add_border_corners() {
+    auto side = [&](const Vec& c, std::uint32_t index) {
+      for (double x : {dom_x0_, dom_x1_}) {
+        const double dx = x - c.x, h2 = r2_ - dx * dx;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double y : {c.y - h, c.y + h}) {
+          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      for (double y : {dom_y0_, dom_y1_}) {
+        const double dy = y - c.y, h2 = r2_ - dy * dy;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double x : {c.x - h, c.x + h}) {
+          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      return true;
+    };
+    for (double x : {dom_x0_, dom_x1_}) {
+      for (double y : {dom_y0_, dom_y1_}) {
+        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
+      }
+    }
+    if (!side(p_, kNoIndex) || !side(Vec{-p_.x, -p_.y}, kNoIndex)) return false;
+    for (const Disk& k : near_) {
+      if (!side(Vec{k.x, k.y}, k.index)) return false;
+    }
+    return true;
+  }
+
+  // Every corner of the void (see above); false as soon as two are too far apart. First the
+  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
+  // void's far ends, where about 9 in 10 pairs are rejected), then everything else.
+  bool find_corners() {
+    const std::size_t n = near_.size();
+    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
+    const double ux = p_.x / len, uy = p_.y / len;
+    for (Disk& k : near_) {
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+    }
+    std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
+      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
+    });
+    ring_.clear();
+    if (n >= 2) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
+        if (mid >= 4) mid -= 4;
+        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
+        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
+        if (n == 2) break;
+      }
+      std::sort(ring_.begin(), ring_.end());
+      for (const auto& [axis, i] : ring_) {
+        const Disk& a = near_[i];
+        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
+        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index)) return false;
+      }
+    }
+    const Vec q{-p_.x, -p_.y};
+    if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
+    for (const Disk& k : near_) {
+      if (!add_crossings(p_, {k.x, k.y}, k.index, kNoIndex) ||
+          !add_crossings(q, {k.x, k.y}, k.index, kNoIndex)) {
+        return false;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
+        if (!add_crossings({near_[i].x, near_[i].y}, {near_[j].x, near_[j].y}, near_[i].index,
+                           near_[j].index)) {
+          return false;
+        }
+      }
+    }
+    const double extent = len + r_ + tolerance_;
+    if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
+      if (!add_border_corners()) return false;
+    }
+    return true;
+  }
+
+  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
+  double judge(double ox, double oy) {
+    if (!domain_.contains(ox, oy)) return 0;
+    const Vec o{ox - origin_.x, oy - origin_.y};
+    {
+      const double px = o.x - p_.x, py = o.y - p_.y, qx = o.x + p_.x, qy = o.y + p_.y;
+      if (px * px + py * py >= r2_ && qx * qx + qy * qy >= r2_) return 0;
+    }
+    const double apart = r2_ * (1 + kConflictMargin);
+    for (const Disk& k : near_) {
+      const double dx = o.x - k.x, dy = o.y - k.y;
+      if (dx * dx + dy * dy < apart) return 0;
+    }
+    const double limit = r2_ * (1 - kCoverMargin);
+    double worst = 0;
+    for (const Vec& c : corners_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      worst = std::max(worst, dx * dx + dy * dy);
+      if (worst >= limit) return 0;
+    }
+    // The farthest point of each circle from o is more than r away: none may be in the void.
+    auto far_in_void = [&](double cx, double cy, std::uint32_t index) {
+      const double dx = cx - o.x, dy = cy - o.y;
+      const double d2 = dx * dx + dy * dy;
+      if (!(d2 > 1e-24 * r2_)) return true;
+      const double s = r_ / std::sqrt(d2);
+      return in_void(cx + s * dx, cy + s * dy, index, kNoIndex);
+    };
+    if (far_in_void(p_.x, p_.y, kNoIndex) || far_in_void(-p_.x, -p_.y, kNoIndex)) return 0;
+    for (const Disk& k : near_) {
+      if (far_in_void(k.x, k.y, k.index)) return 0;
+    }
+    return limit - worst;
+  }
+
+  bool square_survives(double x0, double y0, double side) const {
+    const double x1 = x0 + side, y1 = y0 + side;
+    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
+    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+    for (const Disk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
+    }
+    for (const Vec& c : hull_) {
+      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
+      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
+      if (dx * dx + dy * dy >= r2_) return false;  // no disk from here reaches this corner
+    }
+    return true;
+  }
+
+  // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
+  void corner_hull() {
+    hull_.assign(corners_.begin(), corners_.end());
+    std::sort(hull_.begin(), hull_.end(),
+              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    const std::size_t n = hull_.size();
+    if (n < 3) return;
+    hull_out_.resize(2 * n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
+      hull_out_[k++] = hull_[i];
+    }
+    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
+      hull_out_[k++] = hull_[i - 1];
+    }
+    hull_out_.resize(k > 1 ? k - 1 : k);
+    hull_.swap(hull_out_);
+  }
+
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample.
+  bool resample(Vec& found) {
+    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
+    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
+    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
+    squares_.clear();
+    squares_.push_back({gx0, gy0});
+    int valid = 0;
+    double best_slack = 0;
+    for (int level = 0; level <= kMaxLevels; ++level) {
+      std::size_t kept = 0;
+      for (const Square& s : squares_) {
+        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
+      }
+      squares_.resize(kept);
+      if (kept == 0) return false;
+      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
+      for (std::size_t d = 0; d < darts; ++d) {
+        const Square& s = squares_[rng_.below(kept)];
+        const double ox = s.x0 + side * rng_.uniform();
+        const double oy = s.y0 + side * rng_.uniform();
+        const double slack = judge(ox, oy);
+        if (slack <= 0) continue;
+        if (options_.placement == Placement::uniform) {
+          found = {ox, oy};
+          return true;
+        }
+        if (slack > best_slack) {
+          best_slack = slack;
+          found = {ox, oy};
+        }
+        if (++valid == kMaxSlackCandidates) return true;
+      }
+      if (valid > 0) return true;
+      if (kept * 4 > kMaxSquares) return false;
+      side *= 0.5;
+      children_.clear();
+      for (const Square& s : squares_) {
+        children_.push_back({s.x0, s.y0});
+        children_.push_back({s.x0 + side, s.y0});
+        children_.push_back({s.x0, s.y0 + side});
+        children_.push_back({s.x0 + side, s.y0 + side});
+      }
+      squares_.swap(children_);
+    }
+    return false;
+  }
+
+  Outcome try_pair(const Slot sp, const Slot sq) {
+    const std::uint32_t p = sp.index, q = sq.index;
+    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    p_ = {sp.x - origin_.x, sp.y - origin_.y};  // q is at -p_
+    dom_x0_ = -origin_.x;
+    dom_y0_ = -origin_.y;
+    dom_x1_ = domain_.width - origin_.x;
+    dom_y1_ = domain_.height - origin_.y;
+    tolerance_ = kInsideTolerance * r_;
+    // N, and a conflict check of p and q on the way (the void argument needs their centres
+    // uncovered).
+    near_.clear();
+    bool conflict = false;
+    const double reach = 2 * r_ * (1 + 1e-6);
+    for_cells(std::min(sp.x, sq.x) - reach, std::min(sp.y, sq.y) - reach,
+              std::max(sp.x, sq.x) + reach, std::max(sp.y, sq.y) + reach, [&](const Slot& s) {
+                if (s.index == p || s.index == q) return;
+                const double x = s.x - origin_.x, y = s.y - origin_.y;
+                const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+                const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+                if (dp < gather2_ || dq < gather2_) {
+                  near_.push_back({x, y, s.index, 0});
+                  conflict |= dp < r2_ || dq < r2_;
+                }
+              });
+    if (conflict) return Outcome::kept;
+    corners_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    // The centres are in the void: the corners' box holds them too.
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
+      box_x0_ = std::min(box_x0_, c.x);
+      box_x1_ = std::max(box_x1_, c.x);
+      box_y0_ = std::min(box_y0_, c.y);
+      box_y1_ = std::max(box_y1_, c.y);
+    }
+    if (!find_corners()) return Outcome::kept;
+    corners_.push_back(p_);
+    corners_.push_back({-p_.x, -p_.y});
+    corner_hull();
+    Vec o{};
+    if (!resample(o)) return Outcome::kept;
+    // The new point's cell is empty once p and q are gone (o is more than r from the others).
+    const std::size_t cell = cell_of(o.x, o.y);
+    const std::uint32_t there = grid_[cell].index;
+    if (there != kNoIndex && there != p && there != q) return Outcome::kept;
+    grid_[cell_of(sp.x, sp.y)] = Slot{};
+    grid_[cell_of(sq.x, sq.y)] = Slot{};
+    alive_[p] = alive_[q] = 0;
+    for (const Disk& k : near_) next_dirty_[k.index] = 1;
+    const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
+    samples_.push_back({o.x, o.y, r_});
+    grid_[cell] = {o.x, o.y, index};
+    alive_.push_back(1);
+    dirty_.push_back(1);
+    next_dirty_.push_back(1);
+    return Outcome::replaced;
+  }
+
+  const SiftOptions& options_;
+  Domain domain_;
+  Rng rng_;
+  double r_, r2_, reach2_ = 0, gather2_ = 0;
+  double cell_ = 0, inv_cell_ = 0;
+  std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
+  std::vector<Sample> samples_;
+  std::vector<Slot> grid_;
+  std::vector<std::uint8_t> alive_, dirty_, next_dirty_;
+  std::vector<Slot> partners_;
+  std::vector<PairKey> pairs_;
+  double reported_ = 0;
+
+  // Scratch of one pair.
+  Vec origin_, p_;
+  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
+  std::vector<Disk> near_;
+  std::vector<std::pair<double, std::uint32_t>> ring_;
+  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Square> squares_, children_;
+  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
+};
+
 }  // namespace
 
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
                          const SiftOptions& options, SiftStats* stats) {
   SiftStats local;
+  SiftStats& out_stats = stats ? *stats : local;
+  validate(samples, field.domain());
+  const RadiusRange global = field.global_range();
+  if (global.min == global.max &&
+      std::all_of(samples.begin(), samples.end(),
+                  [&](const Sample& s) { return s.r == global.max; })) {
+    GridSifter grid(std::vector<Sample>(samples.begin(), samples.end()), global.max,
+                    field.domain(), options);
+    if (grid.build()) return grid.run(out_stats);
+  }
   Sifter sifter(samples, field, options);
-  std::vector<Sample> out = sifter.run(stats ? *stats : local);
-  return out;
+  return sifter.run(out_stats);
 }
 
 }  // namespace stipple
