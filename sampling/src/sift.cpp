@@ -818,6 +818,11 @@ class GridSifter {
     columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
     rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
     strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
+    // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
+    const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
+    const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
+    near_storage_.resize(pair_side * pair_side);
+    partner_storage_.resize(partner_side * partner_side);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
@@ -866,8 +871,9 @@ class GridSifter {
   }
 
  private:
+  // An empty cell lies far away, so that scans test distances without branching on it.
   struct Slot {
-    double x = 0, y = 0;
+    double x = 1e150, y = 1e150;
     std::uint32_t index = kNoIndex;
   };
   struct Disk {  // relative to the pair's midpoint
@@ -904,30 +910,29 @@ class GridSifter {
     return alive == occupied;
   }
 
-  // Calls f(slot) for every occupied cell meeting the box [x0, x1] x [y0, y1].
-  template <class F>
-  void for_cells(double x0, double y0, double x1, double y1, F&& f) const {
-    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
-    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
-    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      const Slot* row = &grid_[cy * columns_];
-      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-        if (row[cx].index != kNoIndex) f(row[cx]);
-      }
-    }
-  }
-
   // The partners v of u that can possibly be replaced with it (|u - v| < 2 r: both centres
   // lie in the void), for which `take(v)` holds, in grid order.
   template <class Take>
   void partners(std::uint32_t u, double ux, double uy, Take&& take) {
-    partners_.clear();
     const double reach = 2 * r_;
-    for_cells(ux - reach, uy - reach, ux + reach, uy + reach, [&](const Slot& s) {
-      if (s.index == u) return;
-      const double dx = s.x - ux, dy = s.y - uy;
-      if (dx * dx + dy * dy < reach2_ && take(s)) partners_.push_back(s);
-    });
+    const std::size_t cx0 = column_of(ux - reach), cx1 = column_of(ux + reach);
+    const std::size_t cy0 = row_of(uy - reach), cy1 = row_of(uy + reach);
+    Slot* out = partner_storage_.data();
+    std::size_t n = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        const double dx = s.x - ux, dy = s.y - uy;
+        out[n] = s;
+        n += (dx * dx + dy * dy < reach2_) & (s.index != u);
+      }
+    }
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (take(out[i])) out[kept++] = out[i];
+    }
+    partners_ = std::span<const Slot>(out, kept);
   }
 
   void report(double fraction, const SiftStats& stats) {
@@ -1109,8 +1114,34 @@ class GridSifter {
     const std::size_t n = near_.size();
     const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
     const double ux = p_.x / len, uy = p_.y / len;
-    for (Disk& k : near_) {
+    // The pairs of angular neighbours across the axis, at both ends, before any sorting: they
+    // reject about 6 in 10 pairs.
+    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      Disk& k = near_[i];
       k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+      if (k.angle < near_[first].angle) first = i;
+      if (k.angle > near_[last].angle) last = i;
+      if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
+      if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
+    }
+    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
+    if (n >= 2) {
+      done[0][0] = near_[last].index;
+      done[0][1] = near_[first].index;
+      if (!add_crossings({near_[last].x, near_[last].y}, {near_[first].x, near_[first].y},
+                         near_[last].index, near_[first].index)) {
+        return false;
+      }
+    }
+    if (below_pi != n && above_pi != n && n >= 3) {
+      done[1][0] = near_[below_pi].index;
+      done[1][1] = near_[above_pi].index;
+      if (!add_crossings({near_[below_pi].x, near_[below_pi].y},
+                         {near_[above_pi].x, near_[above_pi].y}, near_[below_pi].index,
+                         near_[above_pi].index)) {
+        return false;
+      }
     }
     std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
       return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
@@ -1129,6 +1160,10 @@ class GridSifter {
       for (const auto& [axis, i] : ring_) {
         const Disk& a = near_[i];
         const Disk& b = near_[i + 1 == n ? 0 : i + 1];
+        if ((a.index == done[0][0] && b.index == done[0][1]) ||
+            (a.index == done[1][0] && b.index == done[1][1])) {
+          continue;
+        }
         if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index)) return false;
       }
     }
@@ -1288,20 +1323,32 @@ class GridSifter {
     tolerance_ = kInsideTolerance * r_;
     // N, and a conflict check of p and q on the way (the void argument needs their centres
     // uncovered).
-    near_.clear();
+    // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
-    const double reach = 2 * r_ * (1 + 1e-6);
-    for_cells(std::min(sp.x, sq.x) - reach, std::min(sp.y, sq.y) - reach,
-              std::max(sp.x, sq.x) + reach, std::max(sp.y, sq.y) + reach, [&](const Slot& s) {
-                if (s.index == p || s.index == q) return;
-                const double x = s.x - origin_.x, y = s.y - origin_.y;
-                const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
-                const double dp = px * px + py * py, dq = qx * qx + qy * qy;
-                if (dp < gather2_ || dq < gather2_) {
-                  near_.push_back({x, y, s.index, 0});
-                  conflict |= dp < r2_ || dq < r2_;
-                }
-              });
+    {
+      const double reach = 2 * r_ * (1 + 1e-6);
+      const std::size_t cx0 = column_of(std::min(sp.x, sq.x) - reach);
+      const std::size_t cx1 = column_of(std::max(sp.x, sq.x) + reach);
+      const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
+      const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
+      Disk* out = near_storage_.data();
+      std::size_t n = 0;
+      for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+        const Slot* row = &grid_[cy * columns_];
+        for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+          const Slot& s = row[cx];
+          const double x = s.x - origin_.x, y = s.y - origin_.y;
+          const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+          const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+          const bool take =
+              ((dp < gather2_) | (dq < gather2_)) & (s.index != p) & (s.index != q);
+          out[n] = {x, y, s.index, 0};
+          n += take;
+          conflict |= take & ((dp < r2_) | (dq < r2_));
+        }
+      }
+      near_ = std::span<Disk>(out, n);
+    }
     if (conflict) return Outcome::kept;
     corners_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
@@ -1345,14 +1392,16 @@ class GridSifter {
   std::vector<Sample> samples_;
   std::vector<Slot> grid_;
   std::vector<std::uint8_t> alive_, dirty_, next_dirty_;
-  std::vector<Slot> partners_;
+  std::vector<Slot> partner_storage_;
+  std::span<const Slot> partners_;
   std::vector<PairKey> pairs_;
   double reported_ = 0;
 
   // Scratch of one pair.
   Vec origin_, p_;
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
-  std::vector<Disk> near_;
+  std::vector<Disk> near_storage_;
+  std::span<Disk> near_;  // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
