@@ -1,11 +1,13 @@
 // Write time and size per output format for a synthetic 40k-dot drawing on the default page of
 // `stipple render` (200 x 200 mm at 300 dpi: a 2362 x 2362 raster), with edge strokes, best of
 // 3 runs (the machine is shared). Figures only; correctness is tests/renderer's job.
+// `bench_writers PDF` runs only the cases whose label contains "PDF" (for a profiler).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <string>
@@ -57,8 +59,11 @@ renderer::Drawing synthetic_drawing(int inks) {
   return d;
 }
 
+const char* g_filter = nullptr;  // argv[1]: only the cases whose label contains it
+
 void measure(const char* label, const renderer::Drawing& drawing, const renderer::Page& page,
              const fs::path& file, const renderer::SvgOptions& svg = {}) {
+  if (g_filter && !std::strstr(label, g_filter)) return;
   // Wall time and process CPU time (steadier on a shared machine; the writers are serial).
   double best = 1e9, best_cpu = 1e9;
   for (int i = 0; i < 3; ++i) {
@@ -75,7 +80,8 @@ void measure(const char* label, const renderer::Drawing& drawing, const renderer
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1) g_filter = argv[1];
   const fs::path tmp = fs::temp_directory_path() / "stipple-bench-writers";
   fs::create_directories(tmp);
   renderer::Page page;

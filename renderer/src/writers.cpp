@@ -1,5 +1,8 @@
 #include "stipple/renderer/writers.hpp"
 
+#include "png.hpp"
+#include "raster.hpp"
+
 #include <OpenImageIO/imageio.h>
 #include <cairo-pdf.h>
 #include <cairo.h>
@@ -7,13 +10,17 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <numbers>
 #include <span>
 #include <string_view>
+
+#include <sys/mman.h>
 
 namespace stipple::renderer {
 
@@ -126,10 +133,31 @@ void add_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> 
   }
 }
 
-// Draws the page in Cairo user units of `units_per_mm` (points for PDF, pixels for raster):
-// the paper unless it is transparent, each ink's dots in fills of at most kDotsPerPath dots,
-// then the edge strokes in Page::ink. `color` maps an ink's color to what is drawn (the
-// raster's gray path draws coverage only).
+// Cairo user units of `units_per_mm` (points for PDF, pixels for raster) to drawing units.
+void set_drawing_transform(cairo_t* cr, const Placement& pl, double units_per_mm) {
+  cairo_scale(cr, units_per_mm, units_per_mm);
+  cairo_translate(cr, pl.offset_x_mm, pl.offset_y_mm);
+  cairo_scale(cr, pl.scale_mm, pl.scale_mm);
+}
+
+// The edge strokes in Page::ink, in drawing units (set_drawing_transform).
+template <class SetColor>
+void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColor set_color) {
+  if (drawing.strokes.empty()) return;
+  set_color(cr, page.ink);
+  cairo_set_line_width(cr, drawing.stroke_width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const Stroke& s : drawing.strokes) {
+    if (s.size() < 2) continue;
+    cairo_move_to(cr, s[0].x, s[0].y);
+    for (std::size_t i = 1; i < s.size(); ++i) cairo_line_to(cr, s[i].x, s[i].y);
+  }
+  cairo_stroke(cr);
+}
+
+// Draws the page in Cairo user units of `units_per_mm`: the paper unless it is transparent,
+// each ink's dots in fills of at most kDotsPerPath dots, then the edge strokes in Page::ink.
 template <class SetColor>
 void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const InkGroups& groups,
                 double units_per_mm, SetColor set_color) {
@@ -139,9 +167,7 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const Ink
     cairo_paint(cr);
   }
   cairo_save(cr);
-  cairo_scale(cr, units_per_mm, units_per_mm);
-  cairo_translate(cr, pl.offset_x_mm, pl.offset_y_mm);
-  cairo_scale(cr, pl.scale_mm, pl.scale_mm);
+  set_drawing_transform(cr, pl, units_per_mm);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);  // overlapping dots are one union of ink
   for (std::size_t k = 0; k < groups.inks.size(); ++k) {
     const auto dots = groups.dots_of(k);
@@ -152,31 +178,98 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const Ink
       cairo_fill(cr);
     }
   }
-  if (!drawing.strokes.empty()) {
-    set_color(cr, page.ink);
-    cairo_set_line_width(cr, drawing.stroke_width);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    for (const Stroke& s : drawing.strokes) {
-      if (s.size() < 2) continue;
-      cairo_move_to(cr, s[0].x, s[0].y);
-      for (std::size_t i = 1; i < s.size(); ++i) cairo_line_to(cr, s[i].x, s[i].y);
-    }
-    cairo_stroke(cr);
-  }
+  draw_strokes(cr, drawing, page, set_color);
   cairo_restore(cr);
+}
+
+// The 8 bits Cairo composites for a color channel in [0, 1] (through pixman's 16 bits).
+unsigned cairo_byte(double v) {
+  return unsigned(std::clamp(v, 0.0, 1.0) * 65535 + 0.5) >> 8;
+}
+
+// Rasterizes the dots straight into a Cairo image surface's pixels (flushed, marked dirty
+// after), ink by ink in the drawing's order, each dot composited OVER what is there with its
+// exact-area coverage (raster.hpp). `coverage_only`: an A8 surface that receives coverage;
+// otherwise an RGB24/ARGB32 one (native-endian, premultiplied, opaque inks) receiving colors.
+void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing& drawing,
+                    const Placement& pl, double px_per_mm, const InkGroups& groups) {
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const std::ptrdiff_t stride = cairo_image_surface_get_stride(surface);
+  const int width = cairo_image_surface_get_width(surface);
+  const int height = cairo_image_surface_get_height(surface);
+  const double scale = px_per_mm * pl.scale_mm;
+  const double ox = px_per_mm * pl.offset_x_mm, oy = px_per_mm * pl.offset_y_mm;
+  const auto each_dot = [&](std::span<const std::size_t> dots, auto&& pixel) {
+    for (const std::size_t i : dots) {
+      const Dot& d = drawing.dots[i];
+      const double x = ox + scale * d.x, y = oy + scale * d.y, r = scale * d.radius;
+      if (drawing.shape == DotShape::square) {
+        raster::square_coverage(x, y, r, width, height, pixel);
+      } else {
+        raster::disk_coverage(x, y, r, width, height, pixel);
+      }
+    }
+  };
+  for (std::size_t k = 0; k < groups.inks.size(); ++k) {
+    const auto dots = groups.dots_of(k);
+    if (dots.empty()) continue;
+    if (coverage_only) {
+      each_dot(dots, [&](int x, int y, double c) {
+        const unsigned a = raster::coverage_byte(c);
+        unsigned char& p = data[y * stride + x];
+        p = a == 255 ? 255 : raster::blend_byte(p, 255, a);
+      });
+    } else {
+      const Color& ink = groups.inks[k].color;
+      const std::uint32_t src = 0xFF000000u | cairo_byte(ink.r) << 16 | cairo_byte(ink.g) << 8 |
+                                cairo_byte(ink.b);
+      each_dot(dots, [&](int x, int y, double c) {
+        const unsigned a = raster::coverage_byte(c);
+        auto* p = reinterpret_cast<std::uint32_t*>(data + y * stride) + x;
+        if (a == 255) {
+          *p = src;
+          return;
+        }
+        const std::uint32_t dst = *p;
+        std::uint32_t out = 0;
+        for (int shift = 0; shift < 32; shift += 8) {
+          out |= std::uint32_t(raster::blend_byte((dst >> shift) & 0xFF, (src >> shift) & 0xFF, a))
+                 << shift;
+        }
+        *p = out;
+      });
+    }
+  }
+  cairo_surface_mark_dirty(surface);
 }
 
 void set_rgb(cairo_t* cr, const Color& c) {
   cairo_set_source_rgb(cr, c.r, c.g, c.b);
 }
 
-// zlib level and libpng filter of PNG outputs, picked with bench_writers (40k dots, 2362^2 px):
-// stipple pages are flat paper and flat ink, which level 1 without row filters already
-// squeezes well (gray: +10% bytes against level 6 with adaptive filters; RGB: -24%, the
-// filters only hurt flat colors), for a fraction of zlib's time.
+// zlib level and libpng filter of the rasters that OpenImageIO writes (TIFF, ...; PNG has its
+// own encoder, png.cpp), picked with bench_writers (40k dots, 2362^2 px): stipple pages are
+// flat paper and flat ink, which level 1 without row filters already squeezes well.
 constexpr int kPngCompressionLevel = 1;
 constexpr int kPngFilter = 0x08;  // PNG_FILTER_NONE
+
+struct FreeDeleter {
+  void operator()(unsigned char* p) const { std::free(p); }
+};
+using PixelBuffer = std::unique_ptr<unsigned char[], FreeDeleter>;
+
+// An uninitialized buffer for a full page. Large pages are asked for in huge pages where the
+// kernel offers them: first touching 22 MB in 4 kB pages costs more than drawing 40k dots.
+PixelBuffer page_buffer(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  const std::size_t size = (bytes + kHuge - 1) / kHuge * kHuge;
+  PixelBuffer p(static_cast<unsigned char*>(std::aligned_alloc(kHuge, size)));
+  if (!p) throw RenderError("not enough memory for a raster of " + std::to_string(bytes) + " bytes");
+#ifdef MADV_HUGEPAGE
+  madvise(p.get(), size, MADV_HUGEPAGE);  // advice only; failure changes nothing
+#endif
+  return p;
+}
 
 void write_raster(const Drawing& drawing, const Page& page, const fs::path& file) {
   const RasterSize size = raster_size(page);
@@ -185,6 +278,7 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     throw RenderError("raster of " + std::to_string(size.width) + " x " +
                       std::to_string(size.height) + " pixels is too large (lower --dpi)");
   }
+  const bool is_png = lower_extension(file) == ".png";
   const InkGroups groups = group_by_ink(drawing, page);
   // The colors that actually reach the page.
   std::vector<Color> used;
@@ -209,35 +303,51 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
   const cairo_format_t format = one_color     ? CAIRO_FORMAT_A8
                                 : transparent ? CAIRO_FORMAT_ARGB32
                                               : CAIRO_FORMAT_RGB24;
+  const int stride = cairo_format_stride_for_width(format, size.width);
+  const PixelBuffer data = page_buffer(std::size_t(stride) * size.height);
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_image_surface_create(format, size.width, size.height), cairo_surface_destroy);
+      cairo_image_surface_create_for_data(data.get(), format, size.width, size.height, stride),
+      cairo_surface_destroy);
   check_cairo(cairo_surface_status(surface.get()), "cannot create the raster");
   {
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
                                                           cairo_destroy);
+    // One color: coverage only, the paper is blended in below.
+    const auto set_color = [one_color](cairo_t* c, const Color& color) {
+      if (one_color) {
+        cairo_set_source_rgba(c, 0, 0, 0, 1);
+      } else {
+        set_rgb(c, color);
+      }
+    };
+    if (one_color || transparent) {
+      std::memset(data.get(), 0, std::size_t(stride) * size.height);
+    } else {
+      set_color(cr.get(), page.paper);
+      cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
+      cairo_paint(cr.get());
+      cairo_set_operator(cr.get(), CAIRO_OPERATOR_OVER);
+    }
+    cairo_surface_flush(surface.get());
     // Pixels per mm in x and y differ slightly after rounding the raster size; use x's.
     const double px_per_mm = size.width / page.width_mm;
-    if (one_color) {
-      Page coverage = page;
-      coverage.transparent_paper = true;  // the paper is blended in below
-      draw_cairo(cr.get(), drawing, coverage, groups, px_per_mm,
-                 [](cairo_t* c, const Color&) { cairo_set_source_rgba(c, 0, 0, 0, 1); });
-    } else {
-      draw_cairo(cr.get(), drawing, page, groups, px_per_mm, set_rgb);
-    }
+    const Placement pl = place(drawing, page);
+    rasterize_dots(surface.get(), one_color, drawing, pl, px_per_mm, groups);
+    // The edges: Cairo, on top of the dots as in the other formats.
+    cairo_save(cr.get());
+    set_drawing_transform(cr.get(), pl, px_per_mm);
+    draw_strokes(cr.get(), drawing, page, set_color);
+    cairo_restore(cr.get());
     check_cairo(cairo_status(cr.get()), "cannot draw");
   }
   cairo_surface_flush(surface.get());
 
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  std::vector<unsigned char> pixels(std::size_t(size.width) * size.height * channels);
+  // lut[c][a]: channel c of a pixel of coverage a (one color).
+  unsigned char lut[4][256];
   if (one_color) {
-    // lut[c][a]: channel c of a pixel of coverage a.
     const Color ink = used.empty() ? page.ink : used[0];
     const double ink_c[3] = {ink.r, ink.g, ink.b};
     const double paper_c[3] = {page.paper.r, page.paper.g, page.paper.b};
-    unsigned char lut[4][256];
     for (int a = 0; a < 256; ++a) {
       for (int c = 0; c < color_channels; ++c) {
         lut[c][a] = transparent ? to_byte(ink_c[c])
@@ -245,39 +355,53 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
       }
       if (transparent) lut[color_channels][a] = std::uint8_t(a);
     }
-    for (int y = 0; y < size.height; ++y) {
-      const unsigned char* row = data + std::size_t(y) * stride;
-      unsigned char* out = pixels.data() + std::size_t(y) * size.width * channels;
+  }
+  // Row y of the output, width * channels bytes.
+  const auto convert_row = [&](int y, unsigned char* out) {
+    const unsigned char* in = data.get() + std::size_t(y) * stride;
+    if (one_color) {
       if (channels == 1) {
-        for (int x = 0; x < size.width; ++x) out[x] = lut[0][row[x]];
+        for (int x = 0; x < size.width; ++x) out[x] = lut[0][in[x]];
       } else {
         for (int x = 0; x < size.width; ++x)
-          for (int c = 0; c < channels; ++c) out[channels * x + c] = lut[c][row[x]];
+          for (int c = 0; c < channels; ++c) out[channels * x + c] = lut[c][in[x]];
       }
+      return;
     }
-  } else {
-    for (int y = 0; y < size.height; ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::size_t(y) * stride);
-      unsigned char* out = pixels.data() + std::size_t(y) * size.width * channels;
-      for (int x = 0; x < size.width; ++x) {
-        const std::uint32_t p = row[x];  // native-endian (premultiplied) ARGB
-        unsigned rgb[3] = {(p >> 16) & 0xFF, (p >> 8) & 0xFF, p & 0xFF};
-        const unsigned a = transparent ? p >> 24 : 255;
-        if (transparent && a != 255) {
-          for (unsigned& v : rgb) v = a ? (v * 255 + a / 2) / a : 0;
-        }
-        unsigned char* o = out + std::size_t(x) * channels;
-        if (gray) {
-          o[0] = std::uint8_t(rgb[1]);
-        } else {
-          o[0] = std::uint8_t(rgb[0]);
-          o[1] = std::uint8_t(rgb[1]);
-          o[2] = std::uint8_t(rgb[2]);
-        }
-        if (transparent) o[color_channels] = std::uint8_t(a);
+    const auto* row = reinterpret_cast<const std::uint32_t*>(in);
+    for (int x = 0; x < size.width; ++x) {
+      const std::uint32_t p = row[x];  // native-endian (premultiplied) ARGB
+      unsigned rgb[3] = {(p >> 16) & 0xFF, (p >> 8) & 0xFF, p & 0xFF};
+      const unsigned a = transparent ? p >> 24 : 255;
+      if (transparent && a != 255) {
+        for (unsigned& v : rgb) v = a ? (v * 255 + a / 2) / a : 0;
       }
+      unsigned char* o = out + std::size_t(x) * channels;
+      if (gray) {
+        o[0] = std::uint8_t(rgb[1]);
+      } else {
+        o[0] = std::uint8_t(rgb[0]);
+        o[1] = std::uint8_t(rgb[1]);
+        o[2] = std::uint8_t(rgb[2]);
+      }
+      if (transparent) o[color_channels] = std::uint8_t(a);
     }
+  };
+
+  if (is_png) {
+    png::Header header{size.width, size.height, channels, page.dpi, {}};
+    // Each metadata pair a tEXt chunk, except the two names the writer sets itself.
+    for (const auto& [key, value] : drawing.metadata)
+      if (key != "Software" && key != "oiio:ColorSpace") header.text.emplace_back(key, value);
+    header.text.emplace_back("oiio:ColorSpace", "sRGB");
+    header.text.emplace_back("Software", "stipple");
+    png::write(file, header, convert_row);
+    return;
   }
+
+  std::vector<unsigned char> pixels(std::size_t(size.width) * size.height * channels);
+  for (int y = 0; y < size.height; ++y)
+    convert_row(y, pixels.data() + std::size_t(y) * size.width * channels);
   surface.reset();
 
   auto out = OIIO::ImageOutput::create(file.string());
@@ -289,8 +413,7 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
   // First, so that a key can never replace one of the writer's settings below.
   for (const auto& [key, value] : drawing.metadata) spec.attribute(key, value);
   // Formats other than PNG drop unknown names; TIFF, JPEG, ... keep an ImageDescription.
-  if (!drawing.metadata.empty() && lower_extension(file) != ".png")
-    spec.attribute("ImageDescription", metadata_toml(drawing));
+  if (!drawing.metadata.empty()) spec.attribute("ImageDescription", metadata_toml(drawing));
   spec.attribute("XResolution", float(page.dpi));
   spec.attribute("YResolution", float(page.dpi));
   spec.attribute("ResolutionUnit", "in");
