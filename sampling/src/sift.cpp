@@ -822,19 +822,19 @@ class GridSifter {
     const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
     const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
     near_storage_.resize(pair_side * pair_side);
-    partner_storage_.resize(partner_side * partner_side);
+    partner_storage_.resize(2 * partner_side * partner_side);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
   // a cell (a conflict, which the triangulation path handles).
   bool build() {
     const double cells = double(columns_) * double(rows_);
-    if (cells > 64.0 * double(samples_.size()) + 4096) return false;
+    if (cells > 64.0 * double(samples_.size()) + 4096 || cells >= double(kNoIndex)) return false;
     grid_.assign(columns_ * rows_, Slot{});
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
       if (s.index != kNoIndex) return false;
-      s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i)};
+      s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i), 1, 0};
     }
     alive_.assign(samples_.size(), 1);
     return true;
@@ -843,8 +843,6 @@ class GridSifter {
   std::vector<Sample> run(SiftStats& stats) {
     stats = {};
     stats.points_in = samples_.size();
-    dirty_.assign(samples_.size(), 1);
-    next_dirty_.assign(samples_.size(), 0);
     while (true) {
       const std::size_t tried = stats.pairs_tried;
       ++stats.passes;
@@ -857,8 +855,10 @@ class GridSifter {
         --stats.passes;
         break;
       }
-      dirty_.swap(next_dirty_);
-      std::fill(next_dirty_.begin(), next_dirty_.end(), 0);
+      for (Slot& slot : grid_) {
+        slot.dirty = slot.next_dirty;
+        slot.next_dirty = 0;
+      }
     }
     if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
     std::vector<Sample> out;
@@ -872,13 +872,17 @@ class GridSifter {
 
  private:
   // An empty cell lies far away, so that scans test distances without branching on it.
+  // The flags live in the cell too: samples_ is in input order, so a per-sample array costs a
+  // cache miss per look-up.
   struct Slot {
     double x = 1e150, y = 1e150;
-    std::uint32_t index = kNoIndex;
+    std::uint32_t index = kNoIndex;  // into samples_
+    std::uint8_t dirty = 0;          // to be visited in this pass
+    std::uint8_t next_dirty = 0;     // ... in the next one
   };
   struct Disk {  // relative to the pair's midpoint
     double x, y;
-    std::uint32_t index;
+    std::uint32_t index;  // its cell, which identifies it
     float angle;
   };
 
@@ -928,11 +932,56 @@ class GridSifter {
         n += (dx * dx + dy * dy < reach2_) & (s.index != u);
       }
     }
+    around_ = std::span<const Slot>(out, n);
+    Slot* taken = out + n;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (take(out[i])) out[kept++] = out[i];
+      if (take(out[i])) taken[kept++] = out[i];
     }
-    partners_ = std::span<const Slot>(out, kept);
+    partners_ = std::span<const Slot>(taken, kept);
+  }
+
+  // A rejection of (u, v) from around_ (the samples within 2 r of u) alone, before the full
+  // gather: the crossing of the two circles angularly next to the ray from u away from v, if
+  // it lies in D_u and no other disk covers it, is a point of the void (every disk that could
+  // cover a point of D_u is within 2 r of u), and so is v's centre; too far apart, no disk
+  // covers both. Rejects about half of the pairs.
+  bool far_end_rejects(const Slot& u, const Slot& v) const {
+    const double ax = u.x - v.x, ay = u.y - v.y;
+    std::size_t first = around_.size(), last = around_.size();
+    float first_angle = 5, last_angle = -1;
+    for (std::size_t i = 0; i < around_.size(); ++i) {
+      const Slot& w = around_[i];
+      if (w.index == v.index) continue;
+      const double x = w.x - u.x, y = w.y - u.y;
+      const float angle = static_cast<float>(diamond_angle(x * ax + y * ay, y * ax - x * ay));
+      if (angle < first_angle) first_angle = angle, first = i;
+      if (angle > last_angle) last_angle = angle, last = i;
+    }
+    if (first == around_.size() || first == last) return false;
+    const Slot& a = around_[first];
+    const Slot& b = around_[last];
+    const double ex = b.x - a.x, ey = b.y - a.y, d2 = ex * ex + ey * ey;
+    if (d2 >= 4 * r2_ || d2 == 0) return false;
+    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
+    const double mx = 0.5 * (a.x + b.x) - u.x, my = 0.5 * (a.y + b.y) - u.y;
+    const double inner = r2_ * (1 - kInsideTolerance);
+    for (double sign : {1.0, -1.0}) {
+      const double x = mx - sign * h * ey, y = my + sign * h * ex;  // relative to u
+      if (x * x + y * y > r2_) continue;
+      const double gx = x + u.x, gy = y + u.y;
+      if (!domain_.contains(gx, gy)) continue;
+      const double vx = gx - v.x, vy = gy - v.y;
+      if (vx * vx + vy * vy < reach2_) continue;
+      bool covered = false;
+      for (const Slot& w : around_) {
+        if (w.index == v.index || w.index == a.index || w.index == b.index) continue;
+        const double dx = gx - w.x, dy = gy - w.y;
+        covered |= dx * dx + dy * dy < inner;
+      }
+      if (!covered) return true;
+    }
+    return false;
   }
 
   void report(double fraction, const SiftStats& stats) {
@@ -958,18 +1007,23 @@ class GridSifter {
         for (std::size_t cy = y0; cy < y1; ++cy) {
           const Slot su = grid_[cy * columns_ + cx];
           const std::uint32_t u = su.index;
-          if (u == kNoIndex || !dirty_[u]) continue;
+          if (u == kNoIndex || !su.dirty) continue;
           if (options_.progress && (++visited & 4095) == 0) {
             report(double(cy * columns_ + cx) / double(grid_.size()), stats);
           }
           const std::uint64_t key = sweep_key(su.x, su.y);
           partners(u, su.x, su.y, [&](const Slot& v) {
-            return !dirty_[v.index] || sweep_key(v.x, v.y) > key;
+            return !v.dirty || sweep_key(v.x, v.y) > key;
           });
+          // Only a replacement changes the grid, and it removes u: the partners stay valid.
           for (const Slot& v : partners_) {
-            if (!alive_[v.index]) continue;
-            count(try_pair(su, v), stats);
-            if (!alive_[u]) break;
+            if (far_end_rejects(su, v)) {
+              ++stats.pairs_tried;
+              continue;
+            }
+            const Outcome outcome = try_pair(su, v);
+            count(outcome, stats);
+            if (outcome != Outcome::kept) break;
           }
         }
       }
@@ -980,9 +1034,9 @@ class GridSifter {
   void sorted_pass(SiftStats& stats) {
     pairs_.clear();
     for (std::uint32_t u = 0; u < samples_.size(); ++u) {
-      if (!alive_[u] || !dirty_[u]) continue;
+      if (!alive_[u] || !grid_[cell_of(samples_[u].x, samples_[u].y)].dirty) continue;
       partners(u, samples_[u].x, samples_[u].y,
-               [&](const Slot& v) { return !dirty_[v.index] || u < v.index; });
+               [&](const Slot& v) { return !v.dirty || u < v.index; });
       for (const Slot& s : partners_) {
         pairs_.push_back({std::min(u, s.index), std::max(u, s.index), 0});
       }
@@ -1314,6 +1368,7 @@ class GridSifter {
 
   Outcome try_pair(const Slot sp, const Slot sq) {
     const std::uint32_t p = sp.index, q = sq.index;
+    const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
     p_ = {sp.x - origin_.x, sp.y - origin_.y};  // q is at -p_
     dom_x0_ = -origin_.x;
@@ -1337,12 +1392,13 @@ class GridSifter {
         const Slot* row = &grid_[cy * columns_];
         for (std::size_t cx = cx0; cx <= cx1; ++cx) {
           const Slot& s = row[cx];
+          const std::size_t cell = cy * columns_ + cx;
           const double x = s.x - origin_.x, y = s.y - origin_.y;
           const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
           const double dp = px * px + py * py, dq = qx * qx + qy * qy;
           const bool take =
-              ((dp < gather2_) | (dq < gather2_)) & (s.index != p) & (s.index != q);
-          out[n] = {x, y, s.index, 0};
+              ((dp < gather2_) | (dq < gather2_)) & (cell != cell_p) & (cell != cell_q);
+          out[n] = {x, y, static_cast<std::uint32_t>(cell), 0};
           n += take;
           conflict |= take & ((dp < r2_) | (dq < r2_));
         }
@@ -1370,16 +1426,14 @@ class GridSifter {
     const std::size_t cell = cell_of(o.x, o.y);
     const std::uint32_t there = grid_[cell].index;
     if (there != kNoIndex && there != p && there != q) return Outcome::kept;
-    grid_[cell_of(sp.x, sp.y)] = Slot{};
-    grid_[cell_of(sq.x, sq.y)] = Slot{};
+    grid_[cell_p] = Slot{};
+    grid_[cell_q] = Slot{};
     alive_[p] = alive_[q] = 0;
-    for (const Disk& k : near_) next_dirty_[k.index] = 1;
+    for (const Disk& k : near_) grid_[k.index].next_dirty = 1;
     const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
     samples_.push_back({o.x, o.y, r_});
-    grid_[cell] = {o.x, o.y, index};
+    grid_[cell] = {o.x, o.y, index, 1, 1};
     alive_.push_back(1);
-    dirty_.push_back(1);
-    next_dirty_.push_back(1);
     return Outcome::replaced;
   }
 
@@ -1391,9 +1445,9 @@ class GridSifter {
   std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
   std::vector<Sample> samples_;
   std::vector<Slot> grid_;
-  std::vector<std::uint8_t> alive_, dirty_, next_dirty_;
+  std::vector<std::uint8_t> alive_;
   std::vector<Slot> partner_storage_;
-  std::span<const Slot> partners_;
+  std::span<const Slot> around_, partners_;
   std::vector<PairKey> pairs_;
   double reported_ = 0;
 
