@@ -140,9 +140,12 @@ void set_drawing_transform(cairo_t* cr, const Placement& pl, double units_per_mm
   cairo_scale(cr, pl.scale_mm, pl.scale_mm);
 }
 
-// The edge strokes in Page::ink, in drawing units (set_drawing_transform).
+// The edge strokes in Page::ink, in drawing units (set_drawing_transform): one stroke of all
+// of them, or with `each` one per polyline (a raster then scans only each one's extents, a
+// fraction of the time; crossings of two polylines are composited rather than united).
 template <class SetColor>
-void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColor set_color) {
+void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColor set_color,
+                  bool each = false) {
   if (drawing.strokes.empty()) return;
   set_color(cr, page.ink);
   cairo_set_line_width(cr, drawing.stroke_width);
@@ -152,6 +155,7 @@ void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColo
     if (s.size() < 2) continue;
     cairo_move_to(cr, s[0].x, s[0].y);
     for (std::size_t i = 1; i < s.size(); ++i) cairo_line_to(cr, s[i].x, s[i].y);
+    if (each) cairo_stroke(cr);
   }
   cairo_stroke(cr);
 }
@@ -336,7 +340,7 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     // The edges: Cairo, on top of the dots as in the other formats.
     cairo_save(cr.get());
     set_drawing_transform(cr.get(), pl, px_per_mm);
-    draw_strokes(cr.get(), drawing, page, set_color);
+    draw_strokes(cr.get(), drawing, page, set_color, /*each=*/true);
     cairo_restore(cr.get());
     check_cairo(cairo_status(cr.get()), "cannot draw");
   }

@@ -1,3 +1,6 @@
 # Unit tests of the writers (renderer/src/writers.cpp); PNGs are read back with OpenImageIO.
 find_package(OpenImageIO CONFIG REQUIRED)
 stipple_add_gtest(writers_test.cpp LIBS stipple::renderer stipple::sampling OpenImageIO::OpenImageIO)
+# The rasterizer is internal to the renderer: its header lives in renderer/src.
+stipple_add_gtest(raster_test.cpp)
+target_include_directories(renderer_raster_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)

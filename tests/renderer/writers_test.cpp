@@ -337,3 +337,57 @@ TEST(Writers, CoverageRasterAgreesWithTheColorRaster) {
 
 }  // namespace
 }  // namespace stipple::renderer
+
+namespace stipple::renderer {
+namespace {
+
+// The raster draws ink 0's dots, then ink 1's, then the edges on top, as SVG and PDF do; a
+// dot half off the page keeps its on-page half; the PNG records the DPI.
+TEST(Writers, RasterDrawsInksInOrderThenEdges) {
+  Drawing d;
+  d.width = d.height = 100;
+  d.inks = {{"red", {1, 0, 0}}, {"blue", {0, 0, 1}}};
+  d.dots = {{30, 30, 10, 1}, {30, 30, 10, 0},  // same place: blue (ink 1) must be on top
+            {0, 70, 10, 0}};                   // half off the left edge
+  d.strokes = {{{22, 30}, {38, 30}}};          // the edge, inside the blue dot
+  d.stroke_width = 2;
+  Page page{.width_mm = 100, .height_mm = 100, .dpi = 100, .ink = {0, 1, 0}};
+  TempDir dir;
+  write_drawing(d, page, dir / "o.png", OutputFormat::raster);
+  const Raster png = read_raster(dir / "o.png");
+  ASSERT_EQ(png.channels, 3);
+  EXPECT_NEAR(png.spec.get_float_attribute("XResolution"), 100, 0.05);
+  const auto px = [](double mm) { return int(mm / 25.4 * 100); };
+  // Inside the dots, off the edge: blue.
+  EXPECT_EQ(png.at(px(30), px(36), 0), 0.0f);
+  EXPECT_EQ(png.at(px(30), px(36), 2), 1.0f);
+  // On the edge: its green.
+  EXPECT_EQ(png.at(px(30), px(30), 1), 1.0f);
+  EXPECT_EQ(png.at(px(30), px(30), 2), 0.0f);
+  // The half dot at the left edge: red, half of its area.
+  EXPECT_EQ(png.at(0, px(70), 0), 1.0f);
+  EXPECT_EQ(png.at(0, px(70), 1), 0.0f);
+  double red = 0;  // left of 15 mm, only the half dot
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < px(15); ++x) red += 1 - png.at(x, y, 1);
+  const double mm_per_px = 100.0 / png.width;  // (the raster size is rounded)
+  EXPECT_NEAR(red * mm_per_px * mm_per_px / (std::numbers::pi * 100 / 2), 1.0, 1e-3);
+}
+
+// Exact-area dots: the one-color page's ink is the dots' area within 1/1000 (Cairo's
+// flattened circles were off by up to 8% for small dots).
+TEST(Writers, RasterInkIsTheDotsArea) {
+  Drawing d;
+  d.width = d.height = 100;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 20; ++i) d.dots.push_back({2.5 + 5 * i + 0.37 * (j % 3), 2.5 + 5 * j, 0.9});
+  Page page{.width_mm = 100, .height_mm = 100, .dpi = 200};  // radius 7 px
+  TempDir dir;
+  write_drawing(d, page, dir / "a.png", OutputFormat::raster);
+  const Raster png = read_raster(dir / "a.png");
+  ASSERT_EQ(png.channels, 1);
+  EXPECT_NEAR(png.darkness() / (400 * std::numbers::pi * 0.81 / 1e4), 1.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace stipple::renderer
