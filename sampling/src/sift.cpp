@@ -1381,14 +1381,25 @@ class GridSifter {
     // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
     {
-      const double reach = 2 * r_ * (1 + 1e-6);
-      const std::size_t cx0 = column_of(std::min(sp.x, sq.x) - reach);
-      const std::size_t cx1 = column_of(std::max(sp.x, sq.x) + reach);
+      const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
       const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
       const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
       Disk* out = near_storage_.data();
       std::size_t n = 0;
       for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+        // Only the columns of this row that the two disks of radius 2 r reach (the box of
+        // both has half again as many cells).
+        const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Slot* c : {&sp, &sq}) {
+          const double dy = std::max({0.0, row_y0 - c->y, c->y - row_y1});
+          if (dy >= reach) continue;
+          const double w = std::sqrt(reach2 - dy * dy) + slack;
+          lo = std::min(lo, c->x - w);
+          hi = std::max(hi, c->x + w);
+        }
+        if (!(lo <= hi)) continue;
+        const std::size_t cx0 = column_of(lo), cx1 = column_of(hi);
         const Slot* row = &grid_[cy * columns_];
         for (std::size_t cx = cx0; cx <= cx1; ++cx) {
           const Slot& s = row[cx];
