@@ -1,7 +1,7 @@
 #pragma once
 // Counts the bytes the program holds through operator new, and the peak since a reset, so a
 // benchmark can print the peak bytes per point of one call. Include in exactly one .cpp of a
-// benchmark executable (it replaces the global operator new and delete).
+// benchmark executable (it replaces the global operator new and delete, aligned ones too).
 
 #include <malloc.h>
 
@@ -33,6 +33,17 @@ inline void* counted_allocate(std::size_t n) {
   return p;
 }
 
+inline void* counted_aligned_allocate(std::size_t n, std::align_val_t alignment) {
+  const std::size_t a = static_cast<std::size_t>(alignment);
+  void* p = std::aligned_alloc(a, (n + a - 1) / a * a);
+  if (!p) throw std::bad_alloc();
+  const std::size_t now = stipple::bench::current_bytes += malloc_usable_size(p);
+  std::size_t peak = stipple::bench::peak_bytes.load();
+  while (now > peak && !stipple::bench::peak_bytes.compare_exchange_weak(peak, now)) {
+  }
+  return p;
+}
+
 inline void counted_free(void* p) {
   if (!p) return;
   stipple::bench::current_bytes -= malloc_usable_size(p);
@@ -45,3 +56,9 @@ void operator delete(void* p) noexcept { counted_free(p); }
 void operator delete[](void* p) noexcept { counted_free(p); }
 void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
 void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void* operator new(std::size_t n, std::align_val_t a) { return counted_aligned_allocate(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_aligned_allocate(n, a); }
+void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }

@@ -1,6 +1,7 @@
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "huge_page_allocator.hpp"
 #include "stipple/sampling/random.hpp"
 
 namespace stipple {
@@ -30,10 +32,50 @@ constexpr double empty_cell = std::numeric_limits<double>::infinity();  // still
 // Nothing can be added anywhere in the cell (see gather_candidates): darts skip it.
 constexpr double covered_cell = -std::numeric_limits<double>::infinity();
 
-/// A square of the flat quadtree, by its top-left corner (the side is the pass's).
-struct Square {
-  double x, y;
+/// A square of the flat quadtree at level L <= kCompactLevels, inside background cell `cell`:
+/// its top-left corner is the cell's corner plus (sx, sy) times the side cell / 2^L.
+struct CompactSquare {
+  std::uint32_t cell;
+  std::uint16_t sx, sy;
 };
+constexpr int kCompactLevels = 16;  // sx, sy < 2^16
+/// A square below kCompactLevels (rare: slivers between nearly touching disks), by its corner.
+struct DeepSquare {
+  double x, y;
+  std::uint32_t cell;
+};
+
+/// Sorts 64-bit keys by their high 32 bits, keeping the order of equal high halves (LSD radix
+/// sort, 11 bits a pass, as many passes as `bound` (> every high half) needs).
+void sort_by_high_half(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch,
+                       std::uint64_t bound) {
+  constexpr int digit = 11;
+  constexpr std::size_t buckets = std::size_t(1) << digit;
+  scratch.resize(keys.size());
+  std::size_t count[buckets];
+  for (int shift = 32; shift < 64 && (bound - 1) >> (shift - 32) != 0; shift += digit) {
+    std::fill(count, count + buckets, 0);
+    for (std::uint64_t k : keys) ++count[(k >> shift) & (buckets - 1)];
+    std::size_t sum = 0;
+    for (std::size_t& c : count) sum += std::exchange(c, sum);
+    for (std::uint64_t k : keys) scratch[count[(k >> shift) & (buckets - 1)]++] = k;
+    keys.swap(scratch);
+  }
+}
+
+/// Frees a vector's memory (assigning {} keeps the capacity).
+template <class V>
+void release(V& v) {
+  V().swap(v);
+}
+
+/// A uniform number in [0, 1) from a counter: splitmix64's finaliser, 53 bits.
+double unit_hash(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
 
 /// kConstant: the field has one radius, so no radius is stored or looked up per sample.
 template <bool kConstant>
@@ -59,6 +101,8 @@ class Sampler {
     columns_ = std::max(1, static_cast<int>(nx));
     rows_ = std::max(1, static_cast<int>(ny));
     cells_.assign(std::size_t(columns_) * rows_, Cell{empty_cell, 0});
+    // Rows and columns of cells that a conflict search reaches, plus one for rounding.
+    reach_cells_ = static_cast<int>(std::ceil(rmax_ * inverse_cell_)) + 1;
     if constexpr (!kConstant) {
       radii_.assign(cells_.size(), 0);
       block_columns_ = (columns_ + block_side - 1) / block_side;
@@ -81,6 +125,13 @@ class Sampler {
   std::vector<Sample> run() {
     first_pass();
     refine_passes();
+    // The round scratch is not needed for the output.
+    release(keys_);
+    release(scratch_keys_);
+    release(candidates_of_round_);
+    release(group_);
+    release(group_keys_);
+    release(settled_);
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
     out.reserve(count_);
@@ -118,6 +169,33 @@ class Sampler {
 
   Box clipped_box(double x0, double y0, double side) const {
     return {x0, y0, std::min(x0 + side, domain_.width), std::min(y0 + side, domain_.height)};
+  }
+
+  // The entries of the dart lists: background cells (first pass), then squares.
+  std::pair<double, double> origin(std::uint32_t cell, double) const {
+    return {double(cell % std::uint32_t(columns_)) * cell_,
+            double(cell / std::uint32_t(columns_)) * cell_};
+  }
+  std::pair<double, double> origin(const CompactSquare& q, double side) const {
+    const auto [x, y] = origin(q.cell, side);
+    return {x + q.sx * side, y + q.sy * side};
+  }
+  static std::pair<double, double> origin(const DeepSquare& q, double) { return {q.x, q.y}; }
+  static std::uint32_t cell_of(std::uint32_t cell) { return cell; }
+  static std::uint32_t cell_of(const CompactSquare& q) { return q.cell; }
+  static std::uint32_t cell_of(const DeepSquare& q) { return q.cell; }
+  static CompactSquare child(const CompactSquare& q, int c, double) {
+    return {q.cell, std::uint16_t(2 * q.sx + (c & 1)), std::uint16_t(2 * q.sy + (c >> 1))};
+  }
+  DeepSquare child(const DeepSquare& q, int c, double half) const {
+    return {q.x + (c & 1) * half, q.y + (c >> 1) * half, q.cell};
+  }
+  /// A cell that holds a sample (or was found covered in the first pass) is dead, and so is
+  /// every square inside it: the cell's diagonal is below rmin, so its sample conflicts with
+  /// every point of it.
+  template <class Entry>
+  bool dead(const Entry& e) const {
+    return cells_[cell_of(e)].x != empty_cell;
   }
 
   /// Calls f(cell index) for every sample in the cells that the square of half-side `reach`
@@ -228,7 +306,10 @@ class Sampler {
         const double dx = std::max(std::abs(x - cx0), std::abs(x - cx1));
         double m = r;
         if constexpr (!kConstant) m = std::min(r, cell_min_radius_[row + i]);
-        if (dx * dx + dy * dy < m * m) c.x = covered_cell;
+        if (dx * dx + dy * dy < m * m) {
+          c.x = covered_cell;
+          ++dead_since_compaction_;
+        }
       }
     }
   }
@@ -249,125 +330,276 @@ class Sampler {
           static_cast<std::uint32_t>(cell);
     }
     ++count_;
+    ++dead_since_compaction_;
     if ((count_ & 0xFFFF) == 0 && options_.progress) {
       options_.progress(std::min(0.99, 0.95 * double(count_) / expected_));
     }
   }
 
-    /// Fetches the cache lines a conflict test at (x, y) reads, ahead of time.
-  void prefetch_around(double x, double y) const {
-    const int i = column_of(x - rmax_);
-    const int j0 = row_of(y - rmax_), j1 = row_of(y + rmax_);
-    for (int j = j0; j <= j1; ++j) __builtin_prefetch(&cells_[std::size_t(j) * columns_ + i]);
+  /// Fetches the cache lines a conflict test around cell `cell` reads, ahead of time.
+  void prefetch_cell(std::uint32_t cell) const {
+    const int i = int(cell % std::uint32_t(columns_)), j = int(cell / std::uint32_t(columns_));
+    const int i0 = std::max(0, i - 2);
+    for (int jj = std::max(0, j - 2); jj <= std::min(rows_ - 1, j + 2); ++jj) {
+      const Cell* row = &cells_[std::size_t(jj) * columns_ + i0];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + 4);
+    }
   }
 
-  /// A dart of a batch: where it lands and which list entry it was drawn from.
-  struct Dart {
-    std::size_t entry;
-    double x, y;
+  /// A dart that passed the conflict test against the samples of earlier rounds.
+  struct Candidate {
+    std::uint32_t cell;  // of the entry it was thrown into (the list's order)
+    std::uint32_t time;  // its place in the round's draw order, with kClustered
+    double x, y, r;
   };
+  // In Candidate::time: conflicts with another candidate of its round (draws are < 2^31).
+  static constexpr std::uint32_t kClustered = std::uint32_t(1) << 31;
 
   /// Throws `darts` darts, each into a uniformly chosen entry of `list` (cells or squares of
-  /// side `side`), and removes the entries that got a sample or are known to be covered.
-  /// Darts go in batches drawn from the list as it stands at the batch's start, so the cells
-  /// they test can be prefetched; a dart into an entry that an earlier dart of its batch took
-  /// is rejected like any conflicting dart, so the choice stays uniform over the live list.
-  template <class Entry, class Origin, class Dead>
-  void throw_darts(std::vector<Entry>& list, std::uint64_t darts, double side, Origin origin,
-                   Dead dead, bool mark_blocked) {
-    constexpr std::size_t batch_size = 64;
-    Dart batch[batch_size];
-    std::vector<std::size_t> finished;
+  /// side `side`, sorted by cell), as if one after the other: a dart is accepted when it
+  /// conflicts with no sample accepted before it, and a dart into a dead entry is rejected.
+  ///
+  /// For speed the darts go in rounds that are processed in the list's (spatial) order, so the
+  /// grid is read as a stream rather than at random. That changes nothing in the outcome:
+  /// (1) every dart of a round is drawn from the list as it stands at the round's start, as
+  /// the sequential process could (entries that die meanwhile only reject darts); (2) a dart
+  /// that conflicts with a sample of an earlier round is rejected in any order; (3) among the
+  /// rest (the candidates), one that conflicts with no other candidate is accepted in any
+  /// order; (4) the candidates that do conflict with one another are settled in draw order,
+  /// after the others, which cannot conflict with them. So the accepted set is exactly the
+  /// sequential one's for the same draws.
+  template <class Entry>
+  void throw_darts(detail::HugeVector<Entry>& list, std::uint64_t darts, double side,
+                   bool mark_blocked) {
+    dead_since_compaction_ = 0;
     while (darts > 0 && !list.empty()) {
-      const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(darts, batch_size));
+      const std::size_t live = list.size();
+      const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(
+          darts, std::min<std::size_t>(live, std::max<std::size_t>(64, static_cast<std::size_t>(round_fraction_ * double(live))))));
       darts -= n;
-      for (std::size_t b = 0; b < n; ++b) {
-        const std::size_t k = rng_.below(list.size());
-        const auto [x0, y0] = origin(list[k]);
-        const double x = x0 + rng_.uniform() * (std::min(x0 + side, domain_.width) - x0);
-        const double y = y0 + rng_.uniform() * (std::min(y0 + side, domain_.height) - y0);
-        batch[b] = {k, x, y};
-        prefetch_around(x, y);
+      // Draw: the entry in the high half of the key, the draw order in the low half.
+      // Where in its entry a dart lands is a hash of its draw number (a counter-based stream
+      // of this round's seed), so no table has to follow the darts through the sort.
+      keys_.resize(n);
+      for (std::size_t t = 0; t < n; ++t) keys_[t] = (rng_.below(live) << 32) | t;
+      const std::uint64_t round_seed = rng_.next();
+      sort_by_high_half(keys_, scratch_keys_, live);
+      // (2) Candidates, in the list's order.
+      candidates_of_round_.clear();
+      constexpr std::size_t ahead = 8;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k + ahead < n) prefetch_cell(cell_of(list[keys_[k + ahead] >> 32]));
+        const Entry& entry = list[keys_[k] >> 32];
+        if (dead(entry)) continue;
+        const std::uint32_t t = static_cast<std::uint32_t>(keys_[k]);
+        const double u = unit_hash(round_seed + 2 * std::uint64_t(t));
+        const double v = unit_hash(round_seed + 2 * std::uint64_t(t) + 1);
+        const auto [x0, y0] = origin(entry, side);
+        const double x = x0 + u * (std::min(x0 + side, domain_.width) - x0);
+        const double y = y0 + v * (std::min(y0 + side, domain_.height) - y0);
+        const double r = radius_at(x, y);
+        if (conflicts(x, y, r)) continue;
+        candidates_of_round_.push_back({cell_of(entry), t, x, y, r});
       }
-      finished.clear();
-      for (std::size_t b = 0; b < n; ++b) {
-        const Dart& d = batch[b];
-        if (dead(list[d.entry])) {
-          finished.push_back(d.entry);
-          continue;
-        }
-        const double r = radius_at(d.x, d.y);
-        if (conflicts(d.x, d.y, r)) continue;
-        accept(d.x, d.y, r);
-        if (mark_blocked) mark_blocked_cells(d.x, d.y, r);
-        finished.push_back(d.entry);
+      // (3) and (4).
+      const std::size_t clustered = mark_clustered();
+      if (options_.settle_in_draw_order) {
+        settle_in_draw_order(mark_blocked);
+      } else {
+        settle(mark_blocked);
       }
-      // Swap-remove from the back so that the indices still to remove stay valid.
-      std::sort(finished.begin(), finished.end(), std::greater<>());
-      finished.erase(std::unique(finished.begin(), finished.end()), finished.end());
-      for (std::size_t k : finished) {
-        list[k] = list.back();
-        list.pop_back();
+      // Rounds as large as keeps the groups small: a denser round reads the grid more as a
+      // stream, but a crowded one links most candidates into groups.
+      const double share = candidates_of_round_.empty()
+                               ? 0
+                               : double(clustered) / double(candidates_of_round_.size());
+      if (share > 0.5) round_fraction_ = std::max(1.0 / 1024, round_fraction_ * 0.7);
+      if (share < 0.25) round_fraction_ = std::min(0.25, round_fraction_ * 1.4);
+      // Drop the dead entries, keeping the order, once there are enough of them.
+      if (dead_since_compaction_ * 8 >= live || darts == 0) {
+        std::erase_if(list, [&](const Entry& e) { return dead(e); });
+        dead_since_compaction_ = 0;
       }
     }
+  }
+
+  /// (3) then (4): the free candidates, then each group in draw order.
+  void settle(bool mark_blocked) {
+    settled_.clear();
+    for (std::size_t c = 0; c < candidates_of_round_.size(); ++c) {
+      const Candidate& d = candidates_of_round_[c];
+      if (d.time & kClustered) {
+        settled_.push_back(c);
+        continue;
+      }
+      accept(d.x, d.y, d.r);
+      if (mark_blocked) mark_blocked_cells(d.x, d.y, d.r);
+    }
+    // Each group of candidates linked by conflicts is settled on its own, in draw order;
+    // the groups go in spatial order (by their first candidate), so this stays local.
+    group_keys_.clear();
+    for (std::size_t c : settled_) {
+      group_keys_.push_back((std::uint64_t(find_group(std::uint32_t(c))) << 32) | c);
+    }
+    sort_by_high_half(group_keys_, scratch_keys_, candidates_of_round_.size());
+    const auto by_time = [&](std::uint64_t a, std::uint64_t b) {
+      return candidates_of_round_[std::uint32_t(a)].time <
+             candidates_of_round_[std::uint32_t(b)].time;
+    };
+    for (std::size_t g = 0; g < group_keys_.size();) {
+      std::size_t end = g + 1;
+      while (end < group_keys_.size() && group_keys_[end] >> 32 == group_keys_[g] >> 32) ++end;
+      std::sort(group_keys_.begin() + std::ptrdiff_t(g), group_keys_.begin() + std::ptrdiff_t(end),
+                by_time);
+      for (; g < end; ++g) {
+        const Candidate& d = candidates_of_round_[std::uint32_t(group_keys_[g])];
+        if (conflicts(d.x, d.y, d.r)) continue;
+        accept(d.x, d.y, d.r);
+        if (mark_blocked) mark_blocked_cells(d.x, d.y, d.r);
+      }
+    }
+  }
+
+  /// The plain sequential process over the round's candidates, for tests (see MpsOptions).
+  void settle_in_draw_order(bool mark_blocked) {
+    settled_.resize(candidates_of_round_.size());
+    for (std::size_t c = 0; c < settled_.size(); ++c) settled_[c] = c;
+    std::sort(settled_.begin(), settled_.end(), [&](std::size_t a, std::size_t b) {
+      return (candidates_of_round_[a].time & ~kClustered) <
+             (candidates_of_round_[b].time & ~kClustered);
+    });
+    for (std::size_t c : settled_) {
+      const Candidate& d = candidates_of_round_[c];
+      if (conflicts(d.x, d.y, d.r)) continue;
+      accept(d.x, d.y, d.r);
+      if (mark_blocked) mark_blocked_cells(d.x, d.y, d.r);
+    }
+  }
+
+  /// Flags the candidates of the round that conflict with another one; returns how many. The
+  /// candidates are sorted by cell, so for each row offset the cells to look at move forward.
+  std::size_t mark_clustered() {
+    auto& c = candidates_of_round_;
+    const std::size_t n = c.size();
+    const std::int64_t reach = reach_cells_, columns = columns_;
+    window_starts_.assign(std::size_t(2 * reach + 1), 0);
+    group_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) group_[a] = std::uint32_t(a);
+    std::size_t marked = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      const std::int64_t key = c[a].cell;
+      const std::int64_t row = key / columns;
+      for (std::int64_t d = -reach; d <= reach; ++d) {
+        if (row + d < 0 || row + d >= rows_) continue;
+        const std::int64_t lo = key + d * columns - reach, hi = key + d * columns + reach;
+        std::size_t& b = window_starts_[std::size_t(d + reach)];
+        while (b < n && std::int64_t(c[b].cell) < lo) ++b;
+        for (std::size_t k = std::max(b, a + 1); k < n && std::int64_t(c[k].cell) <= hi; ++k) {
+          const double dx = c[k].x - c[a].x, dy = c[k].y - c[a].y;
+          const double m = std::min(c[a].r, c[k].r);
+          if (dx * dx + dy * dy < m * m) {
+            marked += !(c[a].time & kClustered) + !(c[k].time & kClustered);
+            c[a].time |= kClustered;
+            c[k].time |= kClustered;
+            join_groups(std::uint32_t(a), std::uint32_t(k));
+          }
+        }
+      }
+    }
+    return marked;
+  }
+
+  // Union-find over the round's candidates; a group is named by its first candidate.
+  std::uint32_t find_group(std::uint32_t a) {
+    while (group_[a] != a) a = group_[a] = group_[group_[a]];
+    return a;
+  }
+  void join_groups(std::uint32_t a, std::uint32_t b) {
+    a = find_group(a), b = find_group(b);
+    if (a != b) group_[std::max(a, b)] = std::min(a, b);
   }
 
   /// Dart throwing into the background grid's cells.
   void first_pass() {
-    std::vector<std::uint32_t> active(cells_.size());
+    detail::HugeVector<std::uint32_t> active(cells_.size());
     for (std::size_t k = 0; k < active.size(); ++k) active[k] = static_cast<std::uint32_t>(k);
     const std::uint64_t darts =
         static_cast<std::uint64_t>(options_.darts_per_square * double(active.size())) + 1;
-    throw_darts(
-        active, darts, cell_,
-        [this](std::uint32_t cell) {
-          return std::pair{double(cell % std::uint32_t(columns_)) * cell_,
-                           double(cell / std::uint32_t(columns_)) * cell_};
-        },
-        [this](std::uint32_t cell) { return cells_[cell].x != empty_cell; }, true);
-    // The survivors in row-major order, independent of the order of the list.
+    round_fraction_ = 1.0 / 32;
+    throw_darts(active, darts, cell_, true);
+    // The survivors in row-major order.
+    release(active);
     std::size_t live = 0;
     for (const Cell& c : cells_) live += c.x == empty_cell;
-    active = {};
     squares_.reserve(live);
     for (std::size_t k = 0; k < cells_.size(); ++k) {
-      if (cells_[k].x != empty_cell) continue;
-      squares_.push_back({double(k % std::size_t(columns_)) * cell_,
-                          double(k / std::size_t(columns_)) * cell_});
+      if (cells_[k].x == empty_cell) squares_.push_back({std::uint32_t(k), 0, 0});
     }
-    side_ = cell_;
   }
 
   /// Split every square into four, drop children outside the domain or inside one disk, then
   /// throw darts into the survivors; repeat until no square is left.
+  template <class Square>
+  void refine(detail::HugeVector<Square>& squares, detail::HugeVector<Square>& children,
+              int level) {
+    const double side = std::ldexp(cell_, -level), half = side / 2;
+    // The surviving children of each square as 4 bits, then exactly as many children: the
+    // lists are the sampler's largest arrays after the grid.
+    std::vector<std::uint8_t> survivors(squares.size());
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < squares.size(); ++k) {
+      const Square& q = squares[k];
+      const auto [x, y] = origin(q, side);
+      double rmin_here = rmin_;
+      if constexpr (!kConstant) rmin_here = field_.radius_range(clipped_box(x, y, side)).min;
+      gather_candidates(x, y, side, rmin_here);
+      unsigned mask = 0;
+      for (int c = 0; c < 4; ++c) {
+        const auto [x0, y0] = origin(child(q, c, half), half);
+        if (x0 >= domain_.width || y0 >= domain_.height) continue;
+        const double x1 = std::min(x0 + half, domain_.width);
+        const double y1 = std::min(y0 + half, domain_.height);
+        if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here)) mask |= 1u << c;
+      }
+      survivors[k] = std::uint8_t(mask);
+      count += std::popcount(mask);
+    }
+    children.clear();
+    children.reserve(count);
+    for (std::size_t k = 0; k < squares.size(); ++k) {
+      for (int c = 0; c < 4; ++c) {
+        if (survivors[k] >> c & 1) children.push_back(child(squares[k], c, half));
+      }
+    }
+    release(survivors);
+    squares.swap(children);
+    release(children);
+    const std::uint64_t darts =
+        static_cast<std::uint64_t>(options_.darts_per_square * double(squares.size())) + 1;
+    throw_darts(squares, darts, half, false);
+  }
+
   void refine_passes() {
-    std::vector<Square> children;
-    for (int level = 1; !squares_.empty(); ++level) {
-      if (level > 60) {
+    detail::HugeVector<CompactSquare> compact_children;
+    int level = 0;
+    for (; !squares_.empty() && level < kCompactLevels; ++level) {
+      refine(squares_, compact_children, level);
+    }
+    if (squares_.empty()) return;
+    detail::HugeVector<DeepSquare> deep, deep_children;
+    const double side = std::ldexp(cell_, -level);
+    for (const CompactSquare& q : squares_) {
+      const auto [x, y] = origin(q, side);
+      deep.push_back({x, y, q.cell});
+    }
+    release(squares_);
+    for (; !deep.empty(); ++level) {
+      if (level >= 60) {
         throw std::logic_error("maximal_poisson_disk_sample: refinement did not terminate (" +
-                               std::to_string(squares_.size()) + " squares left)");
+                               std::to_string(deep.size()) + " squares left)");
       }
-      const double half = side_ / 2;
-      children.clear();
-      for (const Square& q : squares_) {
-        double rmin_here = rmin_;
-        if constexpr (!kConstant) rmin_here = field_.radius_range(clipped_box(q.x, q.y, side_)).min;
-        gather_candidates(q.x, q.y, side_, rmin_here);
-        for (int c = 0; c < 4; ++c) {
-          const double x0 = q.x + (c & 1) * half, y0 = q.y + (c >> 1) * half;
-          if (x0 >= domain_.width || y0 >= domain_.height) continue;
-          const double x1 = std::min(x0 + half, domain_.width);
-          const double y1 = std::min(y0 + half, domain_.height);
-          if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here)) children.push_back({x0, y0});
-        }
-      }
-      squares_.swap(children);
-      side_ = half;
-      const std::uint64_t darts =
-          static_cast<std::uint64_t>(options_.darts_per_square * double(squares_.size())) + 1;
-      throw_darts(
-          squares_, darts, side_, [](const Square& q) { return std::pair{q.x, q.y}; },
-          [](const Square&) { return false; }, false);
+      refine(deep, deep_children, level);
     }
   }
 
@@ -378,8 +610,9 @@ class Sampler {
   double cell_;  // background grid cell side: rmin / sqrt(2), so a cell holds one sample
   double inverse_cell_;
   int columns_ = 0, rows_ = 0;
+  int reach_cells_ = 0;
   Rng rng_;
-  std::vector<Cell> cells_;     // row-major; a sample, empty_cell or covered_cell in x
+  detail::HugeVector<Cell> cells_;  // row-major; a sample, empty_cell or covered_cell in x
   // Variable fields only: per cell, the sample's radius and the field's smallest radius; per
   // block of block_side^2 cells, its samples (a cell holds one, so a block at most that many).
   static constexpr int block_side = 8;
@@ -388,9 +621,17 @@ class Sampler {
   int block_columns_ = 0;
   std::vector<std::uint8_t> block_count_;
   std::vector<std::uint32_t> block_entries_;
-  std::vector<Square> squares_;
+  detail::HugeVector<CompactSquare> squares_;
   std::vector<std::size_t> candidates_;  // scratch of gather_candidates
-  double side_ = 0;
+  // Scratch of throw_darts.
+  std::vector<std::uint64_t> keys_, scratch_keys_;
+  std::vector<Candidate> candidates_of_round_;
+  std::vector<std::size_t> settled_;
+  std::vector<std::size_t> window_starts_;
+  std::vector<std::uint32_t> group_;
+  std::vector<std::uint64_t> group_keys_;
+  double round_fraction_ = 1.0 / 32;  // darts of a round per live entry
+  std::size_t dead_since_compaction_ = 0;
   std::size_t count_ = 0;
   double expected_ = 1;
 };

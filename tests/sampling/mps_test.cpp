@@ -81,6 +81,23 @@ TEST_P(MpsProperty, SameSeedSameOutputOtherSeedOtherOutput) {
   EXPECT_TRUE(differs);
 }
 
+// The sampler settles each round of darts by spatial groups for speed; the header promises the
+// outcome of the plain sequential process for the same draws. Compare the two, bit for bit.
+TEST_P(MpsProperty, SpatialSettlingEqualsTheSequentialProcess) {
+  for (int seed = 1; seed <= 10; ++seed) {
+    MpsOptions grouped, sequential;
+    grouped.seed = sequential.seed = seed;
+    sequential.settle_in_draw_order = true;
+    const auto a = maximal_poisson_disk_sample(*GetParam().field, grouped);
+    const auto b = maximal_poisson_disk_sample(*GetParam().field, sequential);
+    ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].x, b[k].x) << "seed " << seed << ", point " << k;
+      ASSERT_EQ(a[k].y, b[k].y) << "seed " << seed << ", point " << k;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Fields, MpsProperty, ::testing::ValuesIn(all_cases()),
                          [](const auto& param_info) { return param_info.param.name; });
 

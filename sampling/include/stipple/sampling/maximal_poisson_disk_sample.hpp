@@ -7,6 +7,12 @@
 // the criterion's own sense, no sample can be added, which implies that the disks cover the
 // domain; in a variable field it also fills the places that a large disk covers but where a
 // small-radius sample still fits.
+//
+// Darts go in rounds drawn from the active list as it stands; each round is processed in the
+// list's spatial order, so the grid is read as a stream (linear time per point at any size),
+// and the darts that conflict with each other are settled in draw order, group by group. The
+// outcome is exactly that of throwing the same darts one after the other (a test compares the
+// two bit for bit), so the sample is the unbiased one of the sequential process.
 
 #include <cstdint>
 #include <vector>
@@ -22,6 +28,9 @@ struct MpsOptions {
   double darts_per_square = 1.0;
   /// Refuse (InvalidArgument) when the estimated point count exceeds this; 0 means no limit.
   double max_points = 0;
+  /// For tests: settle the darts of each round one by one in the order they were drawn (the
+  /// plain sequential process) instead of by spatial groups. The output must not change.
+  bool settle_in_draw_order = false;
   ProgressCallback progress;
 };
 

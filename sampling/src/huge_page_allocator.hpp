@@ -1,0 +1,60 @@
+#pragma once
+// An allocator for the sampler's large arrays that asks Linux for transparent huge pages
+// (madvise) before the memory is first touched. The sampler reads these arrays at random
+// (darts land anywhere), and with 4 KiB pages nearly every dart also misses the TLB; 2 MiB
+// pages remove most of those misses. Small arrays and other systems use plain new.
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace stipple::detail {
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t huge_page = std::size_t(2) << 20;
+  // Below this the array mostly fits the caches and rounding up to whole huge pages wastes.
+  static constexpr std::size_t threshold = std::size_t(16) << 20;
+
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+#if defined(__linux__)
+    if (bytes >= threshold) {
+      const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+      void* p = ::operator new(rounded, std::align_val_t{huge_page});
+      madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves normal pages
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(bytes));
+  }
+
+  void deallocate(T* p, std::size_t n) noexcept {
+#if defined(__linux__)
+    if (n * sizeof(T) >= threshold) {
+      ::operator delete(p, std::align_val_t{huge_page});
+      return;
+    }
+#endif
+    ::operator delete(p);
+  }
+
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace stipple::detail
