@@ -30,11 +30,13 @@ RasterSize raster_size(const Page& page);
 /// Guarantees, for the same inputs, byte-identical files (no dates, no random ids). In every
 /// format the dots are drawn grouped by ink, ink 0 first, each group in the drawing's order,
 /// then the edge strokes in Page::ink; squares are axis-aligned of side 2 radius.
-///  - raster: antialiased (Cairo), 8 bits, the DPI recorded (PNG pHYs, TIFF resolution);
+///  - raster: 8 bits, each dot antialiased by the exact area it covers of each pixel and
+///    composited over what is below (so two inks at one place show the later one), the edges
+///    antialiased by Cairo; the DPI recorded (PNG pHYs, TIFF resolution);
 ///    1 channel when every color on the page and the paper are gray, else RGB, plus alpha
 ///    (0 where nothing is drawn) on a transparent paper (RGBA-less formats: RenderError);
-///    each metadata pair a text attribute (PNG tEXt/zTXt chunk named by the key), and for
-///    formats other than PNG also the whole metadata as TOML in the ImageDescription;
+///    each metadata pair a text attribute (PNG tEXt chunk named by the key, sRGB chunk), and
+///    for formats other than PNG also the whole metadata as TOML in the ImageDescription;
 ///  - SVG: streamed, width/height in mm with a viewBox in mm, numbers in mm with 3 decimals
 ///    (4 for sizes), a <metadata> element of <stipple:entry key="..."> (XML-escaped values);
 ///    a locked "paper" layer unless the paper is white or transparent or the mode is strokes;
