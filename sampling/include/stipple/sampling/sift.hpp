@@ -31,8 +31,10 @@ struct SiftOptions {
   std::uint64_t seed = 1;
   PairOrder order = PairOrder::sweep;  // the densest in bench_sift's table, spectrum as good
   Placement placement = Placement::uniform;
-  /// Runs CGAL's validity check of the final regular triangulation (linear time) and stores
-  /// the answer in SiftStats::triangulation_valid. For tests.
+  /// Runs a validity check of the final neighbour structure (linear time) and stores the answer
+  /// in SiftStats::triangulation_valid: CGAL's check of the regular triangulation, or, for
+  /// constant-radius input (sifted on a grid, without a triangulation), a check that every
+  /// surviving sample sits alone in its own grid cell. For tests.
   bool validate_triangulation = false;
   ProgressCallback progress;
 };
@@ -49,6 +51,9 @@ struct SiftStats {
 };
 
 /// Sifts `samples` over `field.domain()`.
+/// When the field is constant and every sample has its radius, sifting runs on a background
+/// grid (no triangulation; about 160 bytes per point); otherwise on a CGAL regular
+/// triangulation. Both judge a pair exactly (see sift.cpp).
 /// Preconditions: the samples lie in the domain, are conflict-free and cover it (callers that
 /// accept foreign input check first with checks.hpp); r_i is the sample's own radius.
 /// Throws InvalidArgument for a sample outside the domain or a radius that is not finite > 0.
