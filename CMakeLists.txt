@@ -30,7 +30,7 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(sampling)
-foreach(dir sizing renderer styles)
+foreach(dir imageio sizing renderer styles)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

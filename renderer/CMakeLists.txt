@@ -1,9 +1,8 @@
 # stipple::renderer — one list of dots and strokes, several writers (rasters: dots by our own
-# exact-area rasterizer, edges by Cairo, PNG encoded with zlib, TIFF/... through OpenImageIO;
+# exact-area rasterizer, edges by Cairo, PNG encoded with zlib, TIFF/... through stipple::imageio;
 # SVG streamed by hand; PDF through Cairo). Libraries stay PRIVATE.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-find_package(OpenImageIO CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 # A glob, so that more writers and plots (src/plot*.cpp) can be added without editing this.
 file(GLOB renderer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -11,5 +10,5 @@ add_library(stipple_renderer STATIC ${renderer_sources})
 add_library(stipple::renderer ALIAS stipple_renderer)
 target_include_directories(stipple_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stipple_renderer PUBLIC stipple::sampling
-                                       PRIVATE PkgConfig::CAIRO OpenImageIO::OpenImageIO ZLIB::ZLIB
+                                       PRIVATE PkgConfig::CAIRO stipple::imageio ZLIB::ZLIB
                                                stipple_warnings)

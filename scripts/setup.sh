@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libopenimageio-dev openimageio-tools libopencv-dev libcairo2-dev
+  libopenimageio-dev openimageio-tools libopencv-dev libcairo2-dev libpng-dev zlib1g-dev
   libtomlplusplus-dev libcli11-dev libtbb-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,6 +1,6 @@
 # stipple::sizing — photo -> gray values -> sizing field; gray values -> edge polylines.
-# OpenImageIO and OpenCV stay PRIVATE: nothing that includes our headers sees their types.
-find_package(OpenImageIO CONFIG REQUIRED)
+# Image files come through stipple::imageio (OpenImageIO loaded on demand); OpenCV stays
+# PRIVATE: nothing that includes our headers sees its types.
 find_package(OpenCV REQUIRED core imgproc)
 file(GLOB sizing_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(stipple_sizing STATIC ${sizing_sources})
@@ -8,4 +8,4 @@ add_library(stipple::sizing ALIAS stipple_sizing)
 target_include_directories(stipple_sizing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(stipple_sizing SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(stipple_sizing PUBLIC stipple::sampling
-                                     PRIVATE OpenImageIO::OpenImageIO ${OpenCV_LIBS} stipple_warnings)
+                                     PRIVATE stipple::imageio ${OpenCV_LIBS} stipple_warnings)

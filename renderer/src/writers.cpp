@@ -1,9 +1,10 @@
 #include "stipple/renderer/writers.hpp"
 
+#include "stipple/imageio/image_io.hpp"
+
 #include "png.hpp"
 #include "raster.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <cairo-pdf.h>
 #include <cairo.h>
 
@@ -25,7 +26,6 @@
 namespace stipple::renderer {
 
 namespace fs = std::filesystem;
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 
@@ -408,27 +408,19 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     convert_row(y, pixels.data() + std::size_t(y) * size.width * channels);
   surface.reset();
 
-  auto out = OIIO::ImageOutput::create(file.string());
-  if (!out) throw RenderError("no writer for " + lower_extension(file));
-  if (transparent && !out->supports("alpha"))
-    throw RenderError(lower_extension(file) + " has no alpha channel for a transparent paper");
-  OIIO::ImageSpec spec(size.width, size.height, channels, OIIO::TypeDesc::UINT8);
-  if (transparent) spec.alpha_channel = channels - 1;
-  // First, so that a key can never replace one of the writer's settings below.
-  for (const auto& [key, value] : drawing.metadata) spec.attribute(key, value);
+  imageio::RasterFile raster;
+  raster.width = size.width;
+  raster.height = size.height;
+  raster.channels = channels;
+  raster.alpha_last = transparent;
+  raster.pixels = pixels.data();
+  raster.dpi = page.dpi;
+  // First, so that a key can never replace one of the writer's settings.
+  raster.attributes.assign(drawing.metadata.begin(), drawing.metadata.end());
   // Formats other than PNG drop unknown names; TIFF, JPEG, ... keep an ImageDescription.
-  if (!drawing.metadata.empty()) spec.attribute("ImageDescription", metadata_toml(drawing));
-  spec.attribute("XResolution", float(page.dpi));
-  spec.attribute("YResolution", float(page.dpi));
-  spec.attribute("ResolutionUnit", "in");
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("Software", "stipple");
-  spec.attribute("png:compressionLevel", kPngCompressionLevel);
-  spec.attribute("png:filter", kPngFilter);
-  spec.attribute("Compression", "zip");
-  if (!out->open(file.string(), spec)) throw RenderError(out->geterror());
-  if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
-    throw RenderError(out->geterror());
+  if (!drawing.metadata.empty()) raster.attributes.emplace_back("ImageDescription", metadata_toml(drawing));
+  std::string error;
+  if (!imageio::write_image(file, raster, error)) throw RenderError(error);
 }
 
 // Buffered output for the SVG writer: numbers go straight into the buffer (no std::string or

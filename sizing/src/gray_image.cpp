@@ -1,7 +1,5 @@
 #include "stipple/sizing/gray_image.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,12 +9,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "stipple/imageio/image_io.hpp"
 #include "stipple/sampling/types.hpp"
 
 namespace stipple::sizing {
 
 namespace fs = std::filesystem;
-namespace OIIO = OIIO_NAMESPACE;
 
 double srgb_to_linear(double c) {
   c = std::clamp(c, 0.0, 1.0);
@@ -58,9 +56,9 @@ void apply_exif_orientation(int orientation, int& width, int& height,
 
 namespace {
 
-// libpng (inside OpenImageIO 2.4) prints "libpng error: ..." on stderr before OpenImageIO
-// reports the same failure; our error is the one line a user should see, so stderr is
-// silenced while a file is decoded.
+// Decoders inside OpenImageIO 2.4 (libpng, libtiff, ...) print "libpng error: ..." on stderr
+// before OpenImageIO reports the same failure; our error is the one line a user should see,
+// so stderr is silenced while a file is decoded.
 class QuietStderr {
  public:
   QuietStderr() {
@@ -95,14 +93,6 @@ void check_tone(const ToneOptions& t) {
   }
 }
 
-bool declares_linear(const OIIO::ImageSpec& spec, const std::string& format) {
-  std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-  std::transform(cs.begin(), cs.end(), cs.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (cs.find("linear") != std::string::npos || cs == "scene_linear") return true;
-  if (cs.empty()) return format == "openexr" || format == "hdr";
-  return false;
-}
-
 float clean(float v) {
   if (std::isnan(v)) return 0.0f;
   return std::clamp(v, 0.0f, 1.0f);  // +inf -> 1, -inf -> 0
@@ -120,25 +110,12 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   if (ec) throw ImageError(path, "cannot read: " + ec.message());
   if (size == 0) throw ImageError(path, "empty file");
 
-  // Straight alpha where the format has it, so that compositing happens in linear light here
-  // rather than in OpenImageIO's encoded values.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
   const QuietStderr quiet;
-  auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    if (why.empty() || why.find('\n') != std::string::npos) why = "not an image OpenImageIO reads";
-    // OpenImageIO repeats the file name; keep the message one line and ours.
-    const auto pos = why.find(path.string() + ": ");
-    if (pos == 0) why = why.substr(path.string().size() + 2);
-    if (why.find("not a") == std::string::npos && why.find("format") != std::string::npos)
-      why = "not an image OpenImageIO reads (" + why + ")";
-    throw ImageError(path, why.substr(0, why.find('\n')));
-  }
-  const OIIO::ImageSpec spec = in->spec();
-  const std::string format = in->format_name();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+  std::string why;
+  auto in = imageio::open_image(path, why);
+  if (!in) throw ImageError(path, why);
+  const imageio::ImageHeader& spec = in->header();
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
     throw ImageError(path, "image has no pixels");
   if (spec.depth > 1) throw ImageError(path, "volume images are not supported");
   if (spec.width > limits.max_side || spec.height > limits.max_side ||
@@ -147,15 +124,12 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
                                std::to_string(spec.height) + " pixels exceeds the limit of " +
                                std::to_string(limits.max_pixels / 1'000'000) + " megapixels");
   }
-  if (spec.nchannels > 64) throw ImageError(path, "too many channels");
+  if (spec.channels > 64) throw ImageError(path, "too many channels");
 
-  const int nc = spec.nchannels;
-  int alpha = spec.alpha_channel;
-  if (alpha < 0 && (nc == 2 || nc == 4)) alpha = nc - 1;  // gray+alpha, RGBA without a name
-  const bool straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0 ||
-                              format == "png" || format == "webp" || format == "bmp" ||
-                              format == "targa" || format == "gif";
-  const bool linear = declares_linear(spec, format);
+  const int nc = spec.channels;
+  const int alpha = spec.alpha;
+  const bool straight_alpha = spec.straight_alpha;
+  const bool linear = spec.linear;
   const int color_channels = (nc >= 3 && alpha != 1 && alpha != 2) ? 3 : 1;
   auto to_linear = [&](float v) { return linear ? double(clean(v)) : srgb_to_linear(clean(v)); };
   const double paper_y = 0.2126 * srgb_to_linear(tone.paper[0]) +
@@ -185,14 +159,12 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
     }
   };
   auto fail = [&](const std::string& what) {
-    std::string why = in->geterror();
-    why = why.substr(0, why.find('\n'));
-    throw ImageError(path, what + (why.empty() ? "" : " (" + why + ")"));
+    const std::string reason = in->error();
+    throw ImageError(path, what + (reason.empty() ? "" : " (" + reason + ")"));
   };
-  if (spec.tile_width > 0) {
+  if (spec.tiled) {
     std::vector<float> buf(std::size_t(w) * h * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
-      fail("truncated or corrupt image data");
+    if (!in->read_all(buf.data())) fail("truncated or corrupt image data");
     convert_rows(buf, 0, h);
   } else {
     // Strips of rows keep the float copy of a large photo small.
@@ -200,13 +172,12 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
     std::vector<float> buf(std::size_t(w) * strip * nc);
     for (int y0 = 0; y0 < h; y0 += strip) {
       const int y1 = std::min(h, y0 + strip);
-      if (!in->read_scanlines(0, 0, y0, y1, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
-        fail("truncated or corrupt image data");
+      if (!in->read_rows(y0, y1, buf.data())) fail("truncated or corrupt image data");
       convert_rows(buf, y0, y1);
     }
   }
-  if (in->has_error()) fail("corrupt image data");
-  in->close();
+  const int orientation = spec.orientation;
+  in.reset();
 
   const double span = tone.white_point - tone.black_point;
   const double inv_gamma = 1.0 / tone.gamma;
@@ -221,8 +192,7 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   image.width = w;
   image.height = h;
   image.values = std::move(gray);
-  apply_exif_orientation(spec.get_int_attribute("Orientation", 1), image.width, image.height,
-                         image.values);
+  apply_exif_orientation(orientation, image.width, image.height, image.values);
   return image;
 }
 

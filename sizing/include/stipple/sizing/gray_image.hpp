@@ -1,6 +1,7 @@
 #pragma once
-// Photos in, gray values out: every format OpenImageIO reads, oriented, composited over the
-// paper, decoded to linear luminance and put through optional levels, gamma and invert.
+// Photos in, gray values out: every format OpenImageIO reads (PNG by libpng in-process, with
+// the same values), oriented, composited over the paper, decoded to linear luminance and put
+// through optional levels, gamma and invert.
 
 #include <array>
 #include <cstddef>

@@ -1,0 +1,66 @@
+#pragma once
+// Raster files in and out. Reading: PNG in-process with libpng; every other format through
+// OpenImageIO, which is loaded on first use (see imageio/CMakeLists.txt for why). Writing
+// formats other than PNG and SVG/PDF (TIFF, JPEG, EXR, ...) goes through OpenImageIO too.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace stipple::imageio {
+
+/// What a reader knows before reading pixels.
+struct ImageHeader {
+  int width = 0, height = 0, depth = 1, channels = 0;
+  int alpha = -1;              // the alpha channel's index, or -1
+  bool straight_alpha = false;  // alpha not premultiplied into the color channels
+  bool linear = false;          // the file declares linear color values (else sRGB-encoded)
+  bool tiled = false;           // rows cannot be read in order cheaply: read it whole
+  int orientation = 1;          // EXIF orientation, 1..8
+  std::string format;           // "png", "jpeg", "tiff", ...
+};
+
+/// An open image file. Pixel values are floats in the file's own scale (0..1 for integers),
+/// `channels` per pixel, row-major.
+class ImageReader {
+ public:
+  virtual ~ImageReader() = default;
+  virtual const ImageHeader& header() const = 0;
+  /// Rows y0 <= y < y1 into out (width * (y1 - y0) * channels floats); rows are asked for
+  /// in order. False on a read error (see error()).
+  virtual bool read_rows(int y0, int y1, float* out) = 0;
+  /// The whole image; for tiled files.
+  virtual bool read_all(float* out) = 0;
+  /// The last error, one line or empty.
+  virtual std::string error() = 0;
+};
+
+/// Opens `path` for reading. On failure returns null and sets `error` to a one-line reason
+/// (without the path).
+std::unique_ptr<ImageReader> open_image(const std::filesystem::path& path, std::string& error);
+
+/// The same through OpenImageIO whatever the format (for tests that compare the two).
+std::unique_ptr<ImageReader> open_image_with_openimageio(const std::filesystem::path& path,
+                                                         std::string& error);
+
+/// 8-bit pixels to write in the format of the file's extension.
+struct RasterFile {
+  int width = 0, height = 0, channels = 0;
+  bool alpha_last = false;  // the last channel is (straight) alpha
+  const std::uint8_t* pixels = nullptr;
+  double dpi = 0;
+  /// Text attributes, in order; later ones win.
+  std::vector<std::pair<std::string, std::string>> attributes;
+};
+
+/// Writes `raster` to `path` through OpenImageIO; on failure returns false and sets `error`.
+bool write_image(const std::filesystem::path& path, const RasterFile& raster,
+                 std::string& error);
+
+/// Whether OpenImageIO has been loaded in this process (for tests of the lazy loading).
+bool openimageio_loaded();
+
+}  // namespace stipple::imageio

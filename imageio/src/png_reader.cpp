@@ -1,0 +1,148 @@
+#include "png_reader.hpp"
+
+#include <png.h>
+
+#include <cmath>
+#include <csetjmp>
+#include <cstring>
+#include <vector>
+
+namespace stipple::imageio {
+namespace {
+
+struct File {
+  std::FILE* f = nullptr;
+  ~File() {
+    if (f) std::fclose(f);
+  }
+};
+
+// libpng reports errors by longjmp; the message is kept for error().
+struct ErrorState {
+  std::string message;
+};
+
+void on_error(png_structp png, png_const_charp message) {
+  auto* state = static_cast<ErrorState*>(png_get_error_ptr(png));
+  if (state) state->message = message;
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}  // OpenImageIO's reader is quiet too
+
+class PngReader final : public ImageReader {
+ public:
+  ~PngReader() override {
+    if (png_) png_destroy_read_struct(&png_, &info_, nullptr);
+  }
+
+  /// False with error_ set for a damaged file; true with left_to_oiio_ for files this reader
+  /// does not take on.
+  bool open(const std::filesystem::path& path) {
+    file_.f = std::fopen(path.c_str(), "rb");
+    if (!file_.f) {
+      error_.message = "cannot open";
+      return false;
+    }
+    png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error_, on_error, on_warning);
+    if (!png_) return false;
+    info_ = png_create_info_struct(png_);
+    if (!info_) return false;
+    if (setjmp(png_jmpbuf(png_))) return false;
+    png_init_io(png_, file_.f);
+    png_read_info(png_, info_);
+    const int color = png_get_color_type(png_, info_);
+    const int bits = png_get_bit_depth(png_, info_);
+    if (png_get_interlace_type(png_, info_) != PNG_INTERLACE_NONE ||
+        png_get_valid(png_, info_, PNG_INFO_eXIf)) {
+      left_to_oiio_ = true;
+      return true;
+    }
+    // The transformations OpenImageIO's PNG reader asks for.
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png_);
+    if (color == PNG_COLOR_TYPE_GRAY && bits < 8) png_set_expand_gray_1_2_4_to_8(png_);
+    if (png_get_valid(png_, info_, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png_);
+    if (bits == 16) png_set_swap(png_);  // little-endian 16-bit samples
+    png_read_update_info(png_, info_);
+    header_.width = int(png_get_image_width(png_, info_));
+    header_.height = int(png_get_image_height(png_, info_));
+    header_.channels = png_get_channels(png_, info_);
+    sixteen_ = png_get_bit_depth(png_, info_) == 16;
+    header_.alpha = (header_.channels == 2 || header_.channels == 4) ? header_.channels - 1 : -1;
+    header_.straight_alpha = true;
+    header_.format = "png";
+    // As OpenImageIO: a gAMA of 1 (to the hundredth) declares linear values, unless an sRGB
+    // chunk says otherwise.
+    double gamma = 0;
+    int intent = 0;
+    if (png_get_gAMA(png_, info_, &gamma) && gamma > 0) {
+      const float g = std::round(100.0f * float(1.0 / gamma)) / 100.0f;
+      header_.linear = g == 1.0f;
+    }
+    if (png_get_sRGB(png_, info_, &intent)) header_.linear = false;
+    row_.resize(png_get_rowbytes(png_, info_));
+    return true;
+  }
+
+  bool left_to_oiio() const { return left_to_oiio_; }
+  std::string message() const { return error_.message; }
+
+  const ImageHeader& header() const override { return header_; }
+
+  bool read_rows(int y0, int y1, float* out) override {
+    if (setjmp(png_jmpbuf(png_))) return false;
+    decode_rows(y0, y1, out);
+    return true;
+  }
+
+  bool read_all(float* out) override { return read_rows(0, header_.height, out); }
+
+  std::string error() override { return error_.message; }
+
+ private:
+  // Outside the function that calls setjmp, so that no local is live across the longjmp.
+  [[gnu::noinline]] void decode_rows(int y0, int y1, float* out) {
+    const std::size_t n = std::size_t(header_.width) * header_.channels;
+    for (int y = y0; y < y1; ++y, out += n) {
+      png_read_row(png_, row_.data(), nullptr);
+      if (sixteen_) {
+        for (std::size_t k = 0; k < n; ++k) {
+          std::uint16_t v;
+          std::memcpy(&v, &row_[2 * k], 2);
+          out[k] = float(v) * (1.0f / 65535.0f);
+        }
+      } else {
+        for (std::size_t k = 0; k < n; ++k) out[k] = float(row_[k]) * (1.0f / 255.0f);
+      }
+    }
+  }
+
+  File file_;
+  png_structp png_ = nullptr;
+  png_infop info_ = nullptr;
+  ErrorState error_;
+  ImageHeader header_;
+  bool sixteen_ = false;
+  bool left_to_oiio_ = false;
+  std::vector<unsigned char> row_;
+};
+
+}  // namespace
+
+bool has_png_signature(const std::filesystem::path& path) {
+  File file;
+  file.f = std::fopen(path.c_str(), "rb");
+  unsigned char sig[8];
+  return file.f && std::fread(sig, 1, 8, file.f) == 8 && png_sig_cmp(sig, 0, 8) == 0;
+}
+
+std::unique_ptr<ImageReader> open_png(const std::filesystem::path& path, std::string& error) {
+  auto reader = std::make_unique<PngReader>();
+  if (!reader->open(path)) {
+    error = reader->message().empty() ? "not a readable PNG file" : reader->message();
+    return nullptr;
+  }
+  if (reader->left_to_oiio()) return nullptr;
+  return reader;
+}
+
+}  // namespace stipple::imageio
