@@ -7,13 +7,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "atomic_output.hpp"
@@ -105,8 +109,8 @@ int run_render(RenderArgs& args) {
 
   progress.stage("writing");
   auto write_start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < args.outputs.size(); ++i) {
-    const fs::path target = args.outputs[i];
+  std::vector<renderer::OutputFormat> formats;
+  for (const fs::path target : args.outputs) {
     const auto format = renderer::output_format(target);
     if (format == renderer::OutputFormat::raster) {
       const auto raster = renderer::raster_size(result.page);
@@ -117,11 +121,35 @@ int run_render(RenderArgs& args) {
                                            " pixels is too large; lower --dpi or --size");
       }
     }
-    write_atomically(target, [&](const fs::path& temporary) {
-      renderer::write_drawing(result.drawing, result.page, temporary, format, result.svg);
-    });
-    progress.update(double(i + 1) / double(args.outputs.size() + 1));
+    formats.push_back(format);
   }
+  // The outputs are independent files from one drawing: written side by side, one thread a
+  // core. Each writer is deterministic, so the bytes do not depend on the thread count; the
+  // first failure in the order of the -o options is the one reported.
+  std::vector<std::exception_ptr> failures(args.outputs.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < args.outputs.size();) {
+      try {
+        write_atomically(args.outputs[i], [&](const fs::path& temporary) {
+          renderer::write_drawing(result.drawing, result.page, temporary, formats[i], result.svg);
+        });
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(
+      args.outputs.size(), std::max(1u, std::thread::hardware_concurrency()));
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+  }
+  for (const auto& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+  progress.update(double(args.outputs.size()) / double(args.outputs.size() + 1));
   if (!args.points.empty()) write_points_file(args.points, result.samples);
   result.times.write =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
