@@ -490,7 +490,12 @@ class Sampler {
     for (std::size_t a = 0; a < n; ++a) {
       const std::int64_t key = c[a].cell;
       const std::int64_t row = key / columns;
-      for (std::int64_t d = -reach; d <= reach; ++d) {
+      // A conflict is closer than min(r_a, r_b) <= r_a: rows beyond a's own reach cannot
+      // hold one (their window starts catch up when a later candidate needs them).
+      const std::int64_t own =
+          kConstant ? reach
+                    : std::min(reach, std::int64_t(std::ceil(c[a].r * inverse_cell_)) + 1);
+      for (std::int64_t d = -own; d <= own; ++d) {
         if (row + d < 0 || row + d >= rows_) continue;
         const std::int64_t lo = key + d * columns - reach, hi = key + d * columns + reach;
         std::size_t& b = window_starts_[std::size_t(d + reach)];

@@ -97,8 +97,26 @@ RadiusRange GridSizing::radius_range(const Box& box) const {
   const int i0 = column_of(box.x0), i1 = column_of(box.x1);
   const int j0 = row_of(box.y0), j1 = row_of(box.y1);
   RadiusRange out{std::numeric_limits<double>::infinity(), 0};
-  const int top = static_cast<int>(levels_.size()) - 1;
-  range_recursive(top, 0, 0, i0, i1, j0, j1, out);
+  if ((i1 - i0 + 1) * (j1 - j0 + 1) <= 16) {
+    // A small box (the samplers ask about squares of a cell or less): its cells directly.
+    const auto& base = min_levels_[0];
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const double r = base[std::size_t(j) * columns_ + i];
+        out.min = std::min(out.min, r);
+        out.max = std::max(out.max, r);
+      }
+    }
+    return out;
+  }
+  // Start at the finest level whose nodes meet the box in at most 2 x 2 of them.
+  int level = 0;
+  while ((i1 >> level) - (i0 >> level) > 1 || (j1 >> level) - (j0 >> level) > 1) ++level;
+  for (int j = j0 >> level; j <= j1 >> level; ++j) {
+    for (int i = i0 >> level; i <= i1 >> level; ++i) {
+      range_recursive(level, i, j, i0, i1, j0, j1, out);
+    }
+  }
   return out;
 }
 
