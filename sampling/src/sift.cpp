@@ -1,5 +1,6 @@
-// Sifting (paper section 4) on a CGAL regular triangulation (weights r^2). The only
-// translation unit of sift that sees CGAL.
+// Sifting (paper section 4) on a CGAL regular triangulation (weights r^2), and, further down,
+// without one: on a grid for constant radii and on per-block sample lists for variable radii
+// (sift() at the end picks). The only translation unit of sift that sees CGAL.
 //
 // How a pair (p, q) is judged, exactly. Let N be the vertices adjacent to p or q. Removing a
 // vertex hands its power cell to its neighbours only, so after removing p and q every point of
@@ -1473,6 +1474,685 @@ class GridSifter {
   double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
+// --- variable radii: blocks of sample lists instead of the triangulation ---------------------
+//
+// The same exact judgement as the grid path, for disks of any radii. Removing p and q uncovers
+// only points of D_p ∪ D_q, and among those exactly the ones no disk of
+// N = {k : D_k meets D_p or D_q} covers:
+//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
+// Its boundary is made of arcs of the circles of N ∪ {p, q} and pieces of the rectangle's
+// sides, so |x - o| is largest over V at a corner (a crossing of two circles, of a circle and
+// a side, or a rectangle corner, each in V) or at the farthest point of a circle from o when
+// that point is in V; judge() checks all of them against r(o) = field.radius(o). o is drawn in
+// D_p ∪ D_q, outside every disk of N: a disk not in N misses D_p ∪ D_q, so |x_i - o| >= r_i
+// for every remaining sample (eq. 2a). Neither conflict-freeness nor uncovered centres are
+// assumed; a pair whose void has no corner at all is kept.
+// Samples live in per-block lists (block side at least 2 r_min), each block with the largest
+// radius in it, so that a scan visits only the blocks whose disks can reach the query.
+// Redundant samples, whose own disk misses their power cell (their disk is covered by the
+// others': this includes CGAL's hidden vertices), are dropped at the start and whenever a new
+// disk covers a centre.
+
+class VarSifter {
+ public:
+  VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
+      : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
+    samples_.assign(input.begin(), input.end());
+  }
+
+  // False when the blocks would not fit the radii (the triangulation path takes over).
+  bool build() {
+    const RadiusRange global = field_.global_range();
+    double rmin = global.min, rmax = global.max;
+    for (const Sample& s : samples_) {
+      rmin = std::min(rmin, s.r);
+      rmax = std::max(rmax, s.r);
+    }
+    if (!(rmin > 0) || !std::isfinite(rmax)) return false;
+    rmax_ = rmax;
+    block_ = std::max(2 * rmin, 0.25 * rmax);
+    if (block_ > 16 * rmin) return false;  // too wide a radius range for one block size
+    const double n = double(samples_.size());
+    while (true) {
+      const double cells = std::ceil(domain_.width / block_ + 1e-9) *
+                           std::ceil(domain_.height / block_ + 1e-9);
+      if (cells <= 4 * n + 4096) break;
+      block_ *= 2;
+      if (block_ > 16 * rmin) return false;
+    }
+    inv_block_ = 1 / block_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_block_) + 1;
+    rows_ = static_cast<std::size_t>(domain_.height * inv_block_) + 1;
+    blocks_.assign(columns_ * rows_, {});
+    block_r_.assign(columns_ * rows_, 0);
+    alive_.assign(samples_.size(), 1);
+    for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
+    return true;
+  }
+
+  std::vector<Sample> run(SiftStats& stats) {
+    stats = {};
+    stats.points_in = samples_.size();
+    // Redundant input samples: only a sample whose centre another disk covers can be one.
+    for (std::uint32_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i] && centre_covered(i) && redundant(i)) drop(i);
+    }
+    std::vector<std::uint8_t> dirty(samples_.size(), 1);
+    std::vector<PairKey> pairs;
+    double reported = 0;
+    while (true) {
+      collect_pairs(dirty, pairs);
+      if (pairs.empty()) break;
+      ++stats.passes;
+      order_pairs(pairs, stats.passes);
+      std::fill(dirty.begin(), dirty.end(), 0);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const PairKey& pair = pairs[i];
+        if (!alive_[pair.u] || !alive_[pair.v]) continue;
+        ++stats.pairs_tried;
+        if (try_pair(pair.u, pair.v, dirty)) ++stats.pairs_replaced;
+        if (options_.progress && (i & 4095) == 0) {
+          const double pass_fraction = double(i) / double(pairs.size());
+          const double f = 1.0 - (1.0 - pass_fraction) / double(stats.passes * stats.passes);
+          reported = std::max(reported, std::min(0.99, f));
+          options_.progress(reported);
+        }
+      }
+      dirty.resize(samples_.size(), 0);
+    }
+    stats.hidden_dropped = dropped_;
+    if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
+    std::vector<Sample> out;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    double x, y, r;
+    std::uint32_t index;
+  };
+  struct Disk {  // relative to the pair's midpoint
+    double x, y, r, r2;
+    std::uint32_t index;
+    float angle;
+  };
+
+  std::size_t column_of(double x) const {
+    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_block_)));
+  }
+  std::size_t row_of(double y) const {
+    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_block_)));
+  }
+  std::size_t block_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
+
+  void insert(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const std::size_t b = block_of(s.x, s.y);
+    blocks_[b].push_back({s.x, s.y, s.r, i});
+    block_r_[b] = std::max(block_r_[b], s.r);
+  }
+
+  void erase(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const std::size_t b = block_of(s.x, s.y);
+    std::vector<Entry>& list = blocks_[b];
+    double r = 0;
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      if (list[j].index == i) {
+        list.erase(list.begin() + std::ptrdiff_t(j));  // keeps the order: deterministic scans
+        --j;
+        continue;
+      }
+      r = std::max(r, list[j].r);
+    }
+    block_r_[b] = r;
+  }
+
+  void drop(std::uint32_t i) {
+    erase(i);
+    alive_[i] = 0;
+    ++dropped_;
+  }
+
+  // Calls visit(entry) for every live sample whose disk can meet the disk (x, y, reach) (the
+  // entry's own radius is added to reach when pruning blocks; the caller tests exactly).
+  template <class Visit>
+  void scan(double x, double y, double reach, Visit&& visit) const {
+    const double far = reach + rmax_;
+    const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
+    const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const double by0 = double(cy) * block_, by1 = by0 + block_;
+      const double dy = std::max({0.0, by0 - y, y - by1});
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const std::size_t b = cy * columns_ + cx;
+        if (blocks_[b].empty()) continue;
+        const double bx0 = double(cx) * block_, bx1 = bx0 + block_;
+        const double dx = std::max({0.0, bx0 - x, x - bx1});
+        const double limit = (reach + block_r_[b]) * (1 + 1e-6) + 1e-9 * block_;
+        if (dx * dx + dy * dy >= limit * limit) continue;
+        for (const Entry& e : blocks_[b]) visit(e);
+      }
+    }
+  }
+
+  bool centre_covered(std::uint32_t i) const {
+    const Sample& s = samples_[i];
+    bool covered = false;
+    scan(s.x, s.y, 0, [&](const Entry& e) {
+      if (e.index == i) return;
+      const double dx = e.x - s.x, dy = e.y - s.y;
+      covered |= dx * dx + dy * dy < e.r * e.r;
+    });
+    return covered;
+  }
+
+  // Whether i's power cell misses D_i ∩ domain (then the others cover D_i ∩ domain: every point
+  // of it lies in the cell of some j with pow_j <= pow_i < 0). Only disks meeting D_i can own a
+  // point of D_i; the cell is enlarged a little, so that only a clear miss counts.
+  bool redundant(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const double r = s.r, slack = 1e-7 * r * r;
+    poly_.clear();
+    const double x0 = std::max(-s.x, -r), x1 = std::min(domain_.width - s.x, r);
+    const double y0 = std::max(-s.y, -r), y1 = std::min(domain_.height - s.y, r);
+    if (!(x0 < x1 && y0 < y1)) return false;
+    poly_ = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    bool empty = false;
+    scan(s.x, s.y, r, [&](const Entry& e) {
+      if (empty || e.index == i) return;
+      const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
+      if (d2 >= (r + e.r) * (r + e.r)) return;
+      // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
+      clip(2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack);
+      empty = poly_.empty();
+    });
+    if (empty) return true;
+    // Distance from x_i (the origin) to the convex polygon.
+    const std::size_t m = poly_.size();
+    bool inside = true;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < m; ++a) {
+      const Vec& u = poly_[a];
+      const Vec& v = poly_[a + 1 == m ? 0 : a + 1];
+      const double ex = v.x - u.x, ey = v.y - u.y;
+      if (ex * (-u.y) - ey * (-u.x) < 0) inside = false;
+      const double l2 = ex * ex + ey * ey;
+      const double t = l2 > 0 ? std::clamp(-(u.x * ex + u.y * ey) / l2, 0.0, 1.0) : 0.0;
+      const double px = u.x + t * ex, py = u.y + t * ey;
+      best = std::min(best, px * px + py * py);
+    }
+    return !inside && best > r * r * (1 + 1e-6);
+  }
+
+  // Clips poly_ (convex, counter-clockwise) to {y : ax y.x + ay y.y <= b}.
+  void clip(double ax, double ay, double b) {
+    const std::size_t m = poly_.size();
+    bool any_out = false;
+    side_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      side_[i] = ax * poly_[i].x + ay * poly_[i].y - b;
+      any_out |= side_[i] > 0;
+    }
+    if (!any_out) return;
+    clip_out_.clear();
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t j = i + 1 == m ? 0 : i + 1;
+      const double si = side_[i], sj = side_[j];
+      if (si <= 0) clip_out_.push_back(poly_[i]);
+      if ((si <= 0) != (sj <= 0)) {
+        const double t = si / (si - sj);
+        clip_out_.push_back({poly_[i].x + t * (poly_[j].x - poly_[i].x),
+                             poly_[i].y + t * (poly_[j].y - poly_[i].y)});
+      }
+    }
+    poly_.swap(clip_out_);
+    if (poly_.size() < 3) poly_.clear();
+  }
+
+  bool blocks_valid() const {
+    std::size_t alive = 0, listed = 0;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (!alive_[i]) continue;
+      ++alive;
+      const auto& list = blocks_[block_of(samples_[i].x, samples_[i].y)];
+      std::size_t found = 0;
+      for (const Entry& e : list) found += e.index == i && e.r == samples_[i].r;
+      if (found != 1) return false;
+    }
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      double r = 0;
+      for (const Entry& e : blocks_[b]) {
+        if (!alive_[e.index]) return false;
+        r = std::max(r, e.r);
+      }
+      if (r > block_r_[b]) return false;
+      listed += blocks_[b].size();
+    }
+    return alive == listed;
+  }
+
+  // Pairs of live samples whose disks overlap, with at least one dirty end.
+  void collect_pairs(const std::vector<std::uint8_t>& dirty, std::vector<PairKey>& pairs) {
+    pairs.clear();
+    for (std::uint32_t u = 0; u < samples_.size(); ++u) {
+      if (!alive_[u] || !dirty[u]) continue;
+      const Sample& s = samples_[u];
+      scan(s.x, s.y, s.r, [&](const Entry& e) {
+        const std::uint32_t v = e.index;
+        if (v == u || (dirty[v] && v < u)) return;
+        const double dx = e.x - s.x, dy = e.y - s.y, rr = e.r + s.r;
+        if (dx * dx + dy * dy < rr * rr) pairs.push_back({std::min(u, v), std::max(u, v), 0});
+      });
+    }
+  }
+
+  void order_pairs(std::vector<PairKey>& pairs, std::size_t pass) {
+    auto by_key = [](const PairKey& a, const PairKey& b) {
+      if (a.key != b.key) return a.key < b.key;
+      if (a.u != b.u) return a.u < b.u;
+      return a.v < b.v;
+    };
+    switch (options_.order) {
+      case PairOrder::shortest_first:
+        for (PairKey& p : pairs) {
+          const double dx = samples_[p.u].x - samples_[p.v].x;
+          const double dy = samples_[p.u].y - samples_[p.v].y;
+          p.key = dx * dx + dy * dy;
+        }
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        break;
+      case PairOrder::sweep: {
+        const double strip = kSweepStrip * field_.global_range().max;
+        const double span = 2 * domain_.width + 1;
+        for (PairKey& p : pairs) {
+          const Sample& a = samples_[p.u];
+          const Sample& b = samples_[p.v];
+          p.key = std::floor(0.5 * (a.y + b.y) / strip) * span + (a.x + b.x);
+        }
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        break;
+      }
+      case PairOrder::random: {
+        for (PairKey& p : pairs) p.key = 0;
+        std::sort(pairs.begin(), pairs.end(), by_key);
+        Rng shuffle = Rng::derive(options_.seed, 1000 + pass);
+        for (std::size_t i = pairs.size(); i > 1; --i) {
+          std::swap(pairs[i - 1], pairs[shuffle.below(i)]);
+        }
+        break;
+      }
+    }
+  }
+
+  // --- one pair --------------------------------------------------------------------------------
+
+  // Whether x (relative to the midpoint) may lie in the closed void; tolerant both ways, so
+  // that a point near a border counts as in the void (a corner too many only over-constrains).
+  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
+    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
+        y > dom_y1_ + tolerance_) {
+      return false;
+    }
+    bool in_pair = false;
+    for (const Disk* c : {&dp_, &dq_}) {
+      const double dx = x - c->x, dy = y - c->y;
+      in_pair |= dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance);
+    }
+    if (!in_pair) return false;
+    for (const Disk& k : near_) {
+      const double dx = x - k.x, dy = y - k.y;
+      if (dx * dx + dy * dy < k.r2 * (1 - kInsideTolerance) && k.index != skip_a &&
+          k.index != skip_b) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool add_corner(double x, double y) {
+    for (const Vec& c : corners_) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    corners_.push_back({x, y});
+    box_x0_ = std::min(box_x0_, x);
+    box_x1_ = std::max(box_x1_, x);
+    box_y0_ = std::min(box_y0_, y);
+    box_y1_ = std::max(box_y1_, y);
+    return true;
+  }
+
+  bool add_crossings(const Disk& a, const Disk& b) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 >= (a.r + b.r) * (a.r + b.r) || d2 <= (a.r - b.r) * (a.r - b.r) || d2 == 0) {
+      return true;
+    }
+    const double d = std::sqrt(d2);
+    const double along = (d2 + a.r2 - b.r2) / (2 * d);
+    const double h = std::sqrt(std::max(0.0, a.r2 - along * along));
+    const double ux = ex / d, uy = ey / d;
+    const double bx = a.x + along * ux, by = a.y + along * uy;
+    for (double sign : {1.0, -1.0}) {
+      const double x = bx - sign * h * uy, y = by + sign * h * ux;
+      if (in_void(x, y, a.index, b.index) && !add_corner(x, y)) return false;
+    }
+    return true;
+  }
+
+  bool add_border_corners() {
+    auto side = [&](const Disk& c) {
+      for (double x : {dom_x0_, dom_x1_}) {
+        const double dx = x - c.x, h2 = c.r2 - dx * dx;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double y : {c.y - h, c.y + h}) {
+          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      for (double y : {dom_y0_, dom_y1_}) {
+        const double dy = y - c.y, h2 = c.r2 - dy * dy;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double x : {c.x - h, c.x + h}) {
+          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      return true;
+    };
+    for (double x : {dom_x0_, dom_x1_}) {
+      for (double y : {dom_y0_, dom_y1_}) {
+        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
+      }
+    }
+    if (!side(dp_) || !side(dq_)) return false;
+    for (const Disk& k : near_) {
+      if (!side(k)) return false;
+    }
+    return true;
+  }
+
+  // Every corner of the void; false as soon as two are too far apart. The centres and the
+  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
+  // void's far ends) first, where most pairs are rejected, then everything else.
+  bool find_corners() {
+    for (const Disk* c : {&dp_, &dq_}) {
+      if (in_void(c->x, c->y, kNoIndex, kNoIndex) && !add_corner(c->x, c->y)) return false;
+    }
+    const std::size_t n = near_.size();
+    const double len = std::sqrt(dp_.x * dp_.x + dp_.y * dp_.y);
+    const double ux = len > 0 ? dp_.x / len : 1, uy = len > 0 ? dp_.y / len : 0;
+    for (Disk& k : near_) {
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+    }
+    std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
+      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
+    });
+    ring_.clear();
+    if (n >= 2) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
+        if (mid >= 4) mid -= 4;
+        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
+        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
+        if (n == 2) break;
+      }
+      std::sort(ring_.begin(), ring_.end());
+      for (const auto& [axis, i] : ring_) {
+        if (!add_crossings(near_[i], near_[i + 1 == n ? 0 : i + 1])) return false;
+      }
+    }
+    if (!add_crossings(dp_, dq_)) return false;
+    for (const Disk& k : near_) {
+      if (!add_crossings(dp_, k) || !add_crossings(dq_, k)) return false;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
+        if (!add_crossings(near_[i], near_[j])) return false;
+      }
+    }
+    const double ex0 = std::min(dp_.x - dp_.r, dq_.x - dq_.r) - tolerance_;
+    const double ex1 = std::max(dp_.x + dp_.r, dq_.x + dq_.r) + tolerance_;
+    const double ey0 = std::min(dp_.y - dp_.r, dq_.y - dq_.r) - tolerance_;
+    const double ey1 = std::max(dp_.y + dp_.r, dq_.y + dq_.r) + tolerance_;
+    if (ex0 < dom_x0_ || ex1 > dom_x1_ || ey0 < dom_y0_ || ey1 > dom_y1_) {
+      if (!add_border_corners()) return false;
+    }
+    return true;
+  }
+
+  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
+  double judge(double ox, double oy) {
+    if (!domain_.contains(ox, oy)) return 0;
+    const Vec o{ox - origin_.x, oy - origin_.y};
+    {
+      const double px = o.x - dp_.x, py = o.y - dp_.y, qx = o.x - dq_.x, qy = o.y - dq_.y;
+      if (px * px + py * py >= dp_.r2 && qx * qx + qy * qy >= dq_.r2) return 0;
+    }
+    for (const Disk& k : near_) {
+      const double dx = o.x - k.x, dy = o.y - k.y;
+      if (dx * dx + dy * dy < k.r2 * (1 + kConflictMargin)) return 0;
+    }
+    // The corners against the largest radius first: a field look-up only for a likely o.
+    double worst = 0;
+    for (const Vec& c : corners_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      worst = std::max(worst, dx * dx + dy * dy);
+    }
+    if (worst >= reach_limit_) return 0;
+    const double r = field_.radius(ox, oy);
+    const double limit = r * r * (1 - kCoverMargin);
+    if (worst >= limit) return 0;
+    // The farthest point of each circle from o, when it may lie in the void.
+    auto far_ok = [&](const Disk& c) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      const double d2 = dx * dx + dy * dy;
+      if (!(d2 > 1e-24 * c.r2)) return false;
+      const double d = std::sqrt(d2), s = c.r / d;
+      const double f = d + c.r, f2 = f * f;
+      if (f2 <= worst) return true;
+      if (!in_void(c.x + s * dx, c.y + s * dy, c.index, kNoIndex)) return true;
+      worst = f2;
+      return worst < limit;
+    };
+    if (!far_ok(dp_) || !far_ok(dq_)) return 0;
+    for (const Disk& k : near_) {
+      if (!far_ok(k)) return 0;
+    }
+    return limit - worst;
+  }
+
+  bool square_survives(double x0, double y0, double side) const {
+    const double x1 = x0 + side, y1 = y0 + side;
+    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
+    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+    bool in_pair = false;
+    for (const Disk* c : {&dp_, &dq_}) {
+      const double dx = std::max({lx0 - c->x, 0.0, c->x - lx1});
+      const double dy = std::max({ly0 - c->y, 0.0, c->y - ly1});
+      in_pair |= dx * dx + dy * dy < c->r2;
+    }
+    if (!in_pair) return false;
+    for (const Disk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < k.r2) return false;  // inside a neighbour's disk
+    }
+    double far2 = 0;
+    for (const Vec& c : hull_) {
+      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
+      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
+      far2 = std::max(far2, dx * dx + dy * dy);
+    }
+    if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
+    // The same with the largest radius over this square only.
+    const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
+                      std::min(y1, domain_.height)};
+    const double rmax = field_.radius_range(clamped).max;
+    return far2 < rmax * rmax;
+  }
+
+  void corner_hull() {
+    hull_.assign(corners_.begin(), corners_.end());
+    std::sort(hull_.begin(), hull_.end(),
+              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    const std::size_t n = hull_.size();
+    if (n < 3) return;
+    hull_out_.resize(2 * n);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
+      hull_out_[k++] = hull_[i];
+    }
+    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
+      hull_out_[k++] = hull_[i - 1];
+    }
+    hull_out_.resize(k > 1 ? k - 1 : k);
+    hull_.swap(hull_out_);
+  }
+
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample.
+  bool resample(Vec& found) {
+    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
+    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
+    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
+    squares_.clear();
+    squares_.push_back({gx0, gy0});
+    int valid = 0;
+    double best_slack = 0;
+    for (int level = 0; level <= kMaxLevels; ++level) {
+      std::size_t kept = 0;
+      for (const Square& s : squares_) {
+        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
+      }
+      squares_.resize(kept);
+      if (kept == 0) return false;
+      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
+      for (std::size_t d = 0; d < darts; ++d) {
+        const Square& s = squares_[rng_.below(kept)];
+        const double ox = s.x0 + side * rng_.uniform();
+        const double oy = s.y0 + side * rng_.uniform();
+        const double slack = judge(ox, oy);
+        if (slack <= 0) continue;
+        if (options_.placement == Placement::uniform) {
+          found = {ox, oy};
+          return true;
+        }
+        if (slack > best_slack) {
+          best_slack = slack;
+          found = {ox, oy};
+        }
+        if (++valid == kMaxSlackCandidates) return true;
+      }
+      if (valid > 0) return true;
+      if (kept * 4 > kMaxSquares) return false;
+      side *= 0.5;
+      children_.clear();
+      for (const Square& s : squares_) {
+        children_.push_back({s.x0, s.y0});
+        children_.push_back({s.x0 + side, s.y0});
+        children_.push_back({s.x0, s.y0 + side});
+        children_.push_back({s.x0 + side, s.y0 + side});
+      }
+      squares_.swap(children_);
+    }
+    return false;
+  }
+
+  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
+    const Sample& sp = samples_[p];
+    const Sample& sq = samples_[q];
+    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    dp_ = {sp.x - origin_.x, sp.y - origin_.y, sp.r, sp.r * sp.r, kNoIndex - 1, 0};
+    dq_ = {sq.x - origin_.x, sq.y - origin_.y, sq.r, sq.r * sq.r, kNoIndex - 2, 0};
+    dom_x0_ = -origin_.x;
+    dom_y0_ = -origin_.y;
+    dom_x1_ = domain_.width - origin_.x;
+    dom_y1_ = domain_.height - origin_.y;
+    tolerance_ = kInsideTolerance * (sp.r + sq.r);
+    // o lies in D_p ∪ D_q: the field's largest radius there bounds r(o).
+    const Box box{std::max(0.0, std::min(sp.x - sp.r, sq.x - sq.r)),
+                  std::max(0.0, std::min(sp.y - sp.r, sq.y - sq.r)),
+                  std::min(domain_.width, std::max(sp.x + sp.r, sq.x + sq.r)),
+                  std::min(domain_.height, std::max(sp.y + sp.r, sq.y + sq.r))};
+    r_max_ = field_.radius_range(box).max;
+    reach2_ = 4 * r_max_ * r_max_ * (1 - kCoverMargin);
+    reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
+    // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
+    // more than r_i (1 + margin) from any o in D_p ∪ D_q.
+    near_.clear();
+    const double reach = 0.5 * std::sqrt((sp.x - sq.x) * (sp.x - sq.x) +
+                                         (sp.y - sq.y) * (sp.y - sq.y)) +
+                         std::max(sp.r, sq.r);
+    scan(origin_.x, origin_.y, reach, [&](const Entry& e) {
+      if (e.index == p || e.index == q) return;
+      const double x = e.x - origin_.x, y = e.y - origin_.y;
+      const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
+      const double rp = (e.r + sp.r) * (1 + 1e-6), rq = (e.r + sq.r) * (1 + 1e-6);
+      if (px * px + py * py < rp * rp || qx * qx + qy * qy < rq * rq) {
+        near_.push_back({x, y, e.r, e.r * e.r, e.index, 0});
+      }
+    });
+    corners_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    if (!find_corners() || corners_.empty()) return false;
+    corner_hull();
+    Vec o{};
+    if (!resample(o)) return false;
+    erase(p);
+    erase(q);
+    alive_[p] = alive_[q] = 0;
+    for (const Disk& k : near_) dirty[k.index] = 1;
+    const double r = field_.radius(o.x, o.y);
+    const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
+    samples_.push_back({o.x, o.y, r});
+    alive_.push_back(1);
+    dirty.push_back(1);
+    insert(index);
+    // A centre the new disk covers may have become redundant.
+    for (const Disk& k : near_) {
+      const double dx = k.x + origin_.x - o.x, dy = k.y + origin_.y - o.y;
+      if (dx * dx + dy * dy < r * r && alive_[k.index] && redundant(k.index)) drop(k.index);
+    }
+    return true;
+  }
+
+  const SizingField& field_;
+  const SiftOptions& options_;
+  Domain domain_;
+  Rng rng_;
+  std::vector<Sample> samples_;
+  std::vector<std::uint8_t> alive_;
+  std::size_t dropped_ = 0;
+  double rmax_ = 0, block_ = 1, inv_block_ = 1;
+  std::size_t columns_ = 0, rows_ = 0;
+  std::vector<std::vector<Entry>> blocks_;
+  std::vector<double> block_r_;
+
+  // Scratch.
+  std::vector<Vec> poly_, clip_out_;
+  std::vector<double> side_;
+  Vec origin_;
+  Disk dp_{}, dq_{};
+  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
+  double r_max_ = 0, reach2_ = 0, reach_limit_ = 0;
+  std::vector<Disk> near_;
+  std::vector<std::pair<double, std::uint32_t>> ring_;
+  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Square> squares_, children_;
+  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
+};
+
 }  // namespace
 
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
@@ -1486,10 +2166,24 @@ std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& fie
                   [&](const Sample& s) { return s.r == global.max; })) {
     GridSifter grid(std::vector<Sample>(samples.begin(), samples.end()), global.max,
                     field.domain(), options);
-    if (grid.build()) return grid.run(out_stats);
+    if (grid.build()) {
+      std::vector<Sample> out = grid.run(out_stats);
+      out_stats.method = SiftMethod::grid;
+      return out;
+    }
+  }
+  {
+    VarSifter blocks(samples, field, options);
+    if (blocks.build()) {
+      std::vector<Sample> out = blocks.run(out_stats);
+      out_stats.method = SiftMethod::blocks;
+      return out;
+    }
   }
   Sifter sifter(samples, field, options);
-  return sifter.run(out_stats);
+  std::vector<Sample> out = sifter.run(out_stats);
+  out_stats.method = SiftMethod::triangulation;
+  return out;
 }
 
 }  // namespace stipple

@@ -34,9 +34,17 @@ struct SiftOptions {
   /// Runs a validity check of the final neighbour structure (linear time) and stores the answer
   /// in SiftStats::triangulation_valid: CGAL's check of the regular triangulation, or, for
   /// constant-radius input (sifted on a grid, without a triangulation), a check that every
-  /// surviving sample sits alone in its own grid cell. For tests.
+  /// surviving sample sits alone in its own grid cell; on the block path, that every survivor
+  /// is listed once in its block and each block's radius bound holds. For tests.
   bool validate_triangulation = false;
   ProgressCallback progress;
+};
+
+/// Which of the implementations sifted (see sift()).
+enum class SiftMethod {
+  grid,          // constant radius: a background grid, one sample per cell
+  blocks,        // any radii: per-block sample lists, no triangulation
+  triangulation  // fallback: a CGAL regular triangulation
 };
 
 struct SiftStats {
@@ -48,12 +56,15 @@ struct SiftStats {
   std::size_t pairs_removed = 0;   // pairs whose void was empty: removed, nothing inserted
   std::size_t passes = 0;
   bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
+  SiftMethod method = SiftMethod::triangulation;
 };
 
 /// Sifts `samples` over `field.domain()`.
 /// When the field is constant and every sample has its radius, sifting runs on a background
-/// grid (no triangulation; about 160 bytes per point); otherwise on a CGAL regular
-/// triangulation. Both judge a pair exactly (see sift.cpp).
+/// grid (no triangulation; about 160 bytes per point); otherwise, when the radii span at most
+/// a factor of 8 or so (block side max(2 r_min, r_max / 4) <= 16 r_min), on per-block sample
+/// lists (no triangulation either: SiftMethod::blocks); otherwise on a CGAL regular
+/// triangulation. All judge a pair exactly (see sift.cpp); SiftStats::method tells which ran.
 /// Preconditions: the samples lie in the domain, are conflict-free and cover it (callers that
 /// accept foreign input check first with checks.hpp); r_i is the sample's own radius.
 /// Throws InvalidArgument for a sample outside the domain or a radius that is not finite > 0.
@@ -63,7 +74,9 @@ struct SiftStats {
 ///    void left by the pair, including its parts on the domain border (eq. 2b): a maximal
 ///    input stays maximal and a conflict-free one stays conflict-free;
 ///  - the output lies in the closed domain and has no more points than the input; input
-///    samples whose power cell is empty (hidden, redundant) are dropped;
+///    samples whose power cell is empty (hidden, redundant) are dropped (on the block path:
+///    samples whose power cell misses their own disk, found at the start and whenever a new
+///    disk covers a sample's centre; counted in SiftStats::hidden_dropped);
 ///  - the output lists the surviving input samples in their input order, then the new points
 ///    in the order they were made; the same input, field and options give the same output.
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,

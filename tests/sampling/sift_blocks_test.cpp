@@ -1,0 +1,126 @@
+// Which implementation sift() picks, and the block-list path for variable radii: every
+// variable fixture takes it (no triangulation), it sifts as much as the paper asks, and an
+// input whose radius range is too wide for one block size falls back to the triangulation.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "sampling_fixtures.hpp"
+#include "stipple/sampling/checks.hpp"
+#include "stipple/sampling/maximal_poisson_disk_sample.hpp"
+#include "stipple/sampling/sift.hpp"
+
+namespace stipple {
+namespace {
+
+void expect_valid(const std::vector<Sample>& in, const std::vector<Sample>& out,
+                  const Domain& domain, const SiftStats& stats) {
+  EXPECT_TRUE(stats.triangulation_valid);
+  EXPECT_LE(out.size(), in.size());
+  EXPECT_EQ(in.size() - out.size(),
+            stats.pairs_replaced + 2 * stats.pairs_removed + stats.hidden_dropped);
+  EXPECT_TRUE(find_conflicts(out).empty());
+  EXPECT_TRUE(uncovered_power_vertices(out, domain).covered());
+  for (const Sample& s : out) EXPECT_TRUE(domain.contains(s.x, s.y));
+}
+
+TEST(SiftBlocks, VariableFixturesTakeTheBlockPath) {
+  for (const test::FieldCase& c : test::variable_cases()) {
+    SCOPED_TRACE(c.name);
+    const std::vector<Sample> in = maximal_poisson_disk_sample(*c.field, {});
+    SiftOptions options;
+    options.validate_triangulation = true;
+    SiftStats stats;
+    const std::vector<Sample> out = sift(in, *c.field, options, &stats);
+    EXPECT_EQ(stats.method, SiftMethod::blocks);
+    expect_valid(in, out, c.field->domain(), stats);
+    EXPECT_GT(stats.pairs_replaced, 0u);
+  }
+}
+
+TEST(SiftBlocks, ConstantFixturesTakeTheGridPath) {
+  for (const test::FieldCase& c : test::constant_cases()) {
+    SCOPED_TRACE(c.name);
+    const std::vector<Sample> in = maximal_poisson_disk_sample(*c.field, {});
+    SiftStats stats;
+    sift(in, *c.field, {}, &stats);
+    EXPECT_EQ(stats.method, SiftMethod::grid);
+  }
+}
+
+// The paper's stippling field shape: at least 15% fewer points (camera.png: about 45%).
+TEST(SiftBlocks, PhotoLikeFieldLosesAtLeastFifteenPercent) {
+  const auto cases = test::variable_cases();
+  for (const test::FieldCase& c : cases) {
+    if (c.name != "photo_like") continue;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      MpsOptions mps;
+      mps.seed = seed;
+      const std::vector<Sample> in = maximal_poisson_disk_sample(*c.field, mps);
+      SiftOptions options;
+      options.seed = seed;
+      const std::vector<Sample> out = sift(in, *c.field, options);
+      EXPECT_LE(double(out.size()), 0.85 * double(in.size()));
+    }
+  }
+}
+
+// A tiny disk among huge ones: the radius range is too wide for the blocks, so the
+// triangulation sifts; the tiny disk is hidden and dropped.
+TEST(SiftBlocks, WideRadiusRangeFallsBackToTheTriangulation) {
+  ConstantSizing field(Domain{100, 80}, 40);
+  std::vector<Sample> in = maximal_poisson_disk_sample(field, {});
+  in.push_back({50.3, 40.7, 0.5});
+  ASSERT_TRUE(find_conflicts(in).empty());
+  SiftOptions options;
+  options.validate_triangulation = true;
+  SiftStats stats;
+  const std::vector<Sample> out = sift(in, field, options, &stats);
+  EXPECT_EQ(stats.method, SiftMethod::triangulation);
+  EXPECT_GE(stats.hidden_dropped, 1u);
+  expect_valid(in, out, field.domain(), stats);
+}
+
+// Foreign radii a little off the field's on the block path: survivors keep theirs, new points
+// get the field's, and the exact checks hold.
+TEST(SiftBlocks, ForeignRadiiOnTheBlockPath) {
+  ConstantSizing field(Domain{40, 30}, 1.5);
+  const std::vector<Sample> mps = maximal_poisson_disk_sample(field, {});
+  std::vector<Sample> in;
+  for (const Sample& m : mps) {
+    // Bigger disks, none within 1.8 of another big one: still conflict-free and covering.
+    bool near_big = false;
+    for (const Sample& t : in) {
+      near_big |= t.r > 1.5 && (t.x - m.x) * (t.x - m.x) + (t.y - m.y) * (t.y - m.y) < 1.8 * 1.8;
+    }
+    in.push_back({m.x, m.y, near_big ? m.r : 1.2 * m.r});
+  }
+  ASSERT_TRUE(find_conflicts(in).empty());
+  SiftOptions options;
+  options.validate_triangulation = true;
+  SiftStats stats;
+  const std::vector<Sample> out = sift(in, field, options, &stats);
+  EXPECT_EQ(stats.method, SiftMethod::blocks);
+  expect_valid(in, out, field.domain(), stats);
+  EXPECT_LT(out.size(), in.size());
+}
+
+TEST(SiftBlocks, SameInputSameOutput) {
+  const auto cases = test::variable_cases();
+  const std::vector<Sample> in = maximal_poisson_disk_sample(*cases[0].field, {});
+  SiftOptions options;
+  options.seed = 5;
+  const std::vector<Sample> a = sift(in, *cases[0].field, options);
+  const std::vector<Sample> b = sift(in, *cases[0].field, options);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].y, b[i].y);
+    EXPECT_EQ(a[i].r, b[i].r);
+  }
+}
+
+}  // namespace
+}  // namespace stipple
