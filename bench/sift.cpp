@@ -82,19 +82,22 @@ void camera() {
   const std::string path = std::string(STIPPLE_SHARED_DIR) + "/images/camera.png";
   const sizing::GrayImage image = sizing::load_gray_image(path);
   const GridSizing field = sizing::stippling_sizing_field(image, std::sqrt(2.0), 9);
-  double t0 = now_seconds();
+  double t0 = cpu_seconds();
   const auto in = maximal_poisson_disk_sample(field, {});
-  const double t_mps = now_seconds() - t0;
+  const double t_mps = cpu_seconds() - t0;
   SiftStats stats;
-  t0 = now_seconds();
+  t0 = cpu_seconds();
   const auto out = sift(in, field, {}, &stats);
-  const double t_sift = now_seconds() - t0;
+  const double t_sift = cpu_seconds() - t0;
+  const char* method = stats.method == SiftMethod::grid     ? "grid"
+                       : stats.method == SiftMethod::blocks ? "blocks"
+                                                            : "triangulation";
   std::printf(
-      "%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes; "
-      "MPS %.2f s, sift %.2f s\n\n",
+      "%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes, %zu redundant "
+      "dropped; %s path; CPU s: MPS %.2f, sift %.2f\n\n",
       image.width, image.height, in.size(), out.size(),
-      100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried, stats.passes, t_mps,
-      t_sift);
+      100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried, stats.passes,
+      stats.hidden_dropped, method, t_mps, t_sift);
 #else
   std::printf("== camera.png: skipped (stipple::sizing not built) ==\n\n");
 #endif

@@ -1525,6 +1525,11 @@ class VarSifter {
     rows_ = static_cast<std::size_t>(domain_.height * inv_block_) + 1;
     blocks_.assign(columns_ * rows_, {});
     block_r_.assign(columns_ * rows_, 0);
+    super_ = kSuper * block_;
+    inv_super_ = 1 / super_;
+    scolumns_ = (columns_ + kSuper - 1) / kSuper;
+    srows_ = (rows_ + kSuper - 1) / kSuper;
+    super_r_.assign(scolumns_ * srows_, 0);
     alive_.assign(samples_.size(), 1);
     for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
     return true;
@@ -1595,6 +1600,9 @@ class VarSifter {
     const std::size_t b = block_of(s.x, s.y);
     blocks_[b].push_back({s.x, s.y, s.r, i});
     block_r_[b] = std::max(block_r_[b], s.r);
+    // A bound only ever raised: erasing leaves it valid.
+    double& sr = super_r_[(row_of(s.y) / kSuper) * scolumns_ + column_of(s.x) / kSuper];
+    sr = std::max(sr, s.r);
   }
 
   void erase(std::uint32_t i) {
@@ -1623,7 +1631,31 @@ class VarSifter {
   // entry's own radius is added to reach when pruning blocks; the caller tests exactly).
   template <class Visit>
   void scan(double x, double y, double reach, Visit&& visit) const {
-    const double far = reach + rmax_;
+    // The largest radius of the superblocks whose disks can reach the query bounds the window:
+    // a disk meeting it lies in a superblock at distance < reach + r <= reach + its bound.
+    double local = 0;
+    {
+      const double far = reach + rmax_;
+      const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
+      const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
+      const std::size_t ax0 = static_cast<std::size_t>(sx0),
+                        ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
+      const std::size_t ay0 = static_cast<std::size_t>(sy0),
+                        ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
+      for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
+        const double by0 = double(sy) * super_, by1 = by0 + super_;
+        const double dy = std::max({0.0, by0 - y, y - by1});
+        for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
+          const double r = super_r_[sy * scolumns_ + sx];
+          if (r <= local) continue;
+          const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
+          const double dx = std::max({0.0, bx0 - x, x - bx1});
+          const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
+          if (dx * dx + dy * dy < limit * limit) local = r;
+        }
+      }
+    }
+    const double far = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
     const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
     const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
@@ -2138,6 +2170,11 @@ class VarSifter {
   std::size_t columns_ = 0, rows_ = 0;
   std::vector<std::vector<Entry>> blocks_;
   std::vector<double> block_r_;
+  // Superblocks of kSuper x kSuper blocks, each with a bound on the radii ever in it.
+  static constexpr std::size_t kSuper = 4;
+  double super_ = 1, inv_super_ = 1;
+  std::size_t scolumns_ = 0, srows_ = 0;
+  std::vector<double> super_r_;
 
   // Scratch.
   std::vector<Vec> poly_, clip_out_;
