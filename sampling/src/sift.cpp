@@ -1530,6 +1530,16 @@ class VarSifter {
     scolumns_ = (columns_ + kSuper - 1) / kSuper;
     srows_ = (rows_ + kSuper - 1) / kSuper;
     super_r_.assign(scolumns_ * srows_, 0);
+    // The field's largest radius over each block: bounds for boxes without a field query.
+    field_max_.resize(columns_ * rows_);
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        const Box box{double(cx) * block_, double(cy) * block_,
+                      std::min(domain_.width, double(cx + 1) * block_),
+                      std::min(domain_.height, double(cy + 1) * block_)};
+        field_max_[cy * columns_ + cx] = field_.radius_range(box).max;
+      }
+    }
     alive_.assign(samples_.size(), 1);
     for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
     return true;
@@ -2026,6 +2036,8 @@ class VarSifter {
     }
     if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
     // The same with the largest radius over this square only.
+    const double loose = field_bound(x0, y0, x1, y1);  // cheaper, and often enough
+    if (far2 >= loose * loose) return false;
     const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
                       std::min(y1, domain_.height)};
     const double rmax = field_.radius_range(clamped).max;
@@ -2112,11 +2124,8 @@ class VarSifter {
     dom_y1_ = domain_.height - origin_.y;
     tolerance_ = kInsideTolerance * (sp.r + sq.r);
     // o lies in D_p ∪ D_q: the field's largest radius there bounds r(o).
-    const Box box{std::max(0.0, std::min(sp.x - sp.r, sq.x - sq.r)),
-                  std::max(0.0, std::min(sp.y - sp.r, sq.y - sq.r)),
-                  std::min(domain_.width, std::max(sp.x + sp.r, sq.x + sq.r)),
-                  std::min(domain_.height, std::max(sp.y + sp.r, sq.y + sq.r))};
-    r_max_ = field_.radius_range(box).max;
+    r_max_ = field_bound(std::min(sp.x - sp.r, sq.x - sq.r), std::min(sp.y - sp.r, sq.y - sq.r),
+                         std::max(sp.x + sp.r, sq.x + sq.r), std::max(sp.y + sp.r, sq.y + sq.r));
     reach2_ = 4 * r_max_ * r_max_ * (1 - kCoverMargin);
     reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
     // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
@@ -2175,6 +2184,18 @@ class VarSifter {
   double super_ = 1, inv_super_ = 1;
   std::size_t scolumns_ = 0, srows_ = 0;
   std::vector<double> super_r_;
+  std::vector<double> field_max_;  // per block
+
+  // An upper bound of the field's radius over the box (global coordinates).
+  double field_bound(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
+    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
+    double r = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::max(r, field_max_[cy * columns_ + cx]);
+    }
+    return r;
+  }
 
   // Scratch.
   std::vector<Vec> poly_, clip_out_;
