@@ -1552,6 +1552,103 @@ class VarSifter {
     for (std::uint32_t i = 0; i < samples_.size(); ++i) {
       if (alive_[i] && centre_covered(i) && redundant(i)) drop(i);
     }
+    if (options_.order == PairOrder::sweep) {
+      sweep_passes(stats);
+    } else {
+      sorted_passes(stats);
+    }
+    stats.hidden_dropped = dropped_;
+    if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
+    std::vector<Sample> out;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  // Sweep order: the blocks in strips of kSweepStrip r_max rows, bottom to top, each swept
+  // column by column; every dirty sample u met is tried with its partners that are clean or
+  // come later (a pair of two dirty samples in one block: from the smaller index). The pair's
+  // neighbours are filtered from one scan per u, shared by all of u's partners (only a
+  // replacement changes the blocks, and it removes u).
+  std::size_t sweep_position(double x, double y) const {
+    const std::size_t cx = column_of(x), cy = row_of(y), strip = cy / strip_rows_;
+    return (strip * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
+  }
+
+  void sweep_passes(SiftStats& stats) {
+    strip_rows_ = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(kSweepStrip * field_.global_range().max / block_)));
+    std::vector<std::uint8_t> now(samples_.size(), 1), next;
+    double reported = 0;
+    std::size_t visited = 0;
+    while (true) {
+      next.assign(samples_.size(), 0);
+      const std::size_t tried = stats.pairs_tried;
+      ++stats.passes;
+      const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
+      for (std::size_t strip = 0; strip < strips; ++strip) {
+        const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
+        for (std::size_t cx = 0; cx < columns_; ++cx) {
+          for (std::size_t cy = y0; cy < y1; ++cy) {
+            const std::vector<Entry>& list = blocks_[cy * columns_ + cx];
+            if (list.empty()) continue;
+            visit_.clear();
+            for (const Entry& e : list) visit_.push_back(e.index);
+            const std::size_t position = (strip * columns_ + cx) * strip_rows_ + (cy - y0);
+            for (const std::uint32_t u : visit_) {
+              if (!alive_[u] || !now[u]) continue;
+              if (options_.progress && (++visited & 4095) == 0) {
+                const double fraction = double(cy * columns_ + cx) / double(blocks_.size());
+                const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
+                reported = std::max(reported, std::min(0.99, f));
+                options_.progress(reported);
+              }
+              const Sample su = samples_[u];
+              partners_.clear();
+              double reach = 0;
+              scan(su.x, su.y, su.r, [&](const Entry& e) {
+                const std::uint32_t v = e.index;
+                if (v == u) return;
+                const double dx = e.x - su.x, dy = e.y - su.y, rr = e.r + su.r;
+                const double d2 = dx * dx + dy * dy;
+                if (d2 >= rr * rr) return;
+                if (now[v]) {
+                  const std::size_t pv = sweep_position(e.x, e.y);
+                  if (pv < position || (pv == position && v < u)) return;
+                }
+                partners_.push_back(v);
+                reach = std::max(reach, std::sqrt(d2) + e.r);
+              });
+              if (partners_.empty()) continue;
+              // Every disk meeting D_u or D_v lies within reach + its radius of u.
+              cands_.clear();
+              scan(su.x, su.y, reach * (1 + 1e-6), [&](const Entry& e) { cands_.push_back(e); });
+              for (const std::uint32_t v : partners_) {
+                ++stats.pairs_tried;
+                if (try_pair(u, v, next, &cands_)) {
+                  ++stats.pairs_replaced;
+                  now.resize(samples_.size(), 1);
+                  break;
+                }
+              }
+            }
+          }
+        }
+      }
+      if (stats.pairs_tried == tried) {
+        --stats.passes;
+        break;
+      }
+      now.swap(next);
+      now.resize(samples_.size(), 0);
+    }
+  }
+
+  void sorted_passes(SiftStats& stats) {
     std::vector<std::uint8_t> dirty(samples_.size(), 1);
     std::vector<PairKey> pairs;
     double reported = 0;
@@ -1575,18 +1672,8 @@ class VarSifter {
       }
       dirty.resize(samples_.size(), 0);
     }
-    stats.hidden_dropped = dropped_;
-    if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
-    std::vector<Sample> out;
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (alive_[i]) out.push_back(samples_[i]);
-    }
-    stats.points_out = out.size();
-    if (options_.progress) options_.progress(1.0);
-    return out;
   }
 
- private:
   struct Entry {
     double x, y, r;
     std::uint32_t index;
@@ -2112,7 +2199,10 @@ class VarSifter {
     return false;
   }
 
-  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
+  // Tries to replace p and q; `candidates`, when given, holds every live disk that can meet
+  // D_p or D_q (else they are found by a scan).
+  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty,
+                const std::vector<Entry>* candidates = nullptr) {
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -2134,7 +2224,7 @@ class VarSifter {
     const double reach = 0.5 * std::sqrt((sp.x - sq.x) * (sp.x - sq.x) +
                                          (sp.y - sq.y) * (sp.y - sq.y)) +
                          std::max(sp.r, sq.r);
-    scan(origin_.x, origin_.y, reach, [&](const Entry& e) {
+    auto take = [&](const Entry& e) {
       if (e.index == p || e.index == q) return;
       const double x = e.x - origin_.x, y = e.y - origin_.y;
       const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
@@ -2142,7 +2232,12 @@ class VarSifter {
       if (px * px + py * py < rp * rp || qx * qx + qy * qy < rq * rq) {
         near_.push_back({x, y, e.r, e.r * e.r, e.index, 0});
       }
-    });
+    };
+    if (candidates) {
+      for (const Entry& e : *candidates) take(e);
+    } else {
+      scan(origin_.x, origin_.y, reach, take);
+    }
     corners_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
@@ -2185,6 +2280,9 @@ class VarSifter {
   std::size_t scolumns_ = 0, srows_ = 0;
   std::vector<double> super_r_;
   std::vector<double> field_max_;  // per block
+  std::size_t strip_rows_ = 1;     // of blocks, for the sweep
+  std::vector<std::uint32_t> visit_, partners_;
+  std::vector<Entry> cands_;
 
   // An upper bound of the field's radius over the box (global coordinates).
   double field_bound(double x0, double y0, double x1, double y1) const {
