@@ -1532,12 +1532,15 @@ class VarSifter {
     super_r_.assign(scolumns_ * srows_, 0);
     // The field's largest radius over each block: bounds for boxes without a field query.
     field_max_.resize(columns_ * rows_);
+    field_min_.resize(columns_ * rows_);
     for (std::size_t cy = 0; cy < rows_; ++cy) {
       for (std::size_t cx = 0; cx < columns_; ++cx) {
         const Box box{double(cx) * block_, double(cy) * block_,
                       std::min(domain_.width, double(cx + 1) * block_),
                       std::min(domain_.height, double(cy + 1) * block_)};
-        field_max_[cy * columns_ + cx] = field_.radius_range(box).max;
+        const RadiusRange range = field_.radius_range(box);
+        field_max_[cy * columns_ + cx] = range.max;
+        field_min_[cy * columns_ + cx] = range.min;
       }
     }
     alive_.assign(samples_.size(), 1);
@@ -1626,7 +1629,11 @@ class VarSifter {
               if (partners_.empty()) continue;
               // Every disk meeting D_u or D_v lies within reach + its radius of u.
               cands_.clear();
-              scan(su.x, su.y, reach * (1 + 1e-6), [&](const Entry& e) { cands_.push_back(e); });
+              reach *= 1 + 1e-6;
+              scan(su.x, su.y, reach, [&](const Entry& e) {
+                const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + 1e-6);
+                if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
+              });
               for (const std::uint32_t v : partners_) {
                 ++stats.pairs_tried;
                 if (try_pair(u, v, next, &cands_)) {
@@ -2123,8 +2130,10 @@ class VarSifter {
     }
     if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
     // The same with the largest radius over this square only.
-    const double loose = field_bound(x0, y0, x1, y1);  // cheaper, and often enough
+    // Cheaper bounds from the blocks first, often enough.
+    const double loose = field_bound(x0, y0, x1, y1);
     if (far2 >= loose * loose) return false;
+    if (far2 < field_low(x0, y0, x1, y1) * field_low(x0, y0, x1, y1)) return true;
     const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
                       std::min(y1, domain_.height)};
     const double rmax = field_.radius_range(clamped).max;
@@ -2279,7 +2288,7 @@ class VarSifter {
   double super_ = 1, inv_super_ = 1;
   std::size_t scolumns_ = 0, srows_ = 0;
   std::vector<double> super_r_;
-  std::vector<double> field_max_;  // per block
+  std::vector<double> field_max_, field_min_;  // per block
   std::size_t strip_rows_ = 1;     // of blocks, for the sweep
   std::vector<std::uint32_t> visit_, partners_;
   std::vector<Entry> cands_;
@@ -2291,6 +2300,17 @@ class VarSifter {
     double r = 0;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::max(r, field_max_[cy * columns_ + cx]);
+    }
+    return r;
+  }
+
+  // A lower bound of the field's radius over the box ∩ domain (global coordinates).
+  double field_low(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
+    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::min(r, field_min_[cy * columns_ + cx]);
     }
     return r;
   }
