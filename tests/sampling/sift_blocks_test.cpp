@@ -107,6 +107,19 @@ TEST(SiftBlocks, ForeignRadiiOnTheBlockPath) {
   EXPECT_LT(out.size(), in.size());
 }
 
+TEST(SiftBlocks, EmptyAndSinglePointInputs) {
+  const auto cases = test::variable_cases();
+  const SizingField& field = *cases[0].field;
+  SiftStats stats;
+  EXPECT_TRUE(sift({}, field, {}, &stats).empty());
+  EXPECT_EQ(stats.method, SiftMethod::blocks);
+  const std::vector<Sample> one = {{10, 10, field.radius(10, 10)}};
+  const std::vector<Sample> out = sift(one, field, {}, &stats);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].x, 10);
+  EXPECT_EQ(stats.method, SiftMethod::blocks);
+}
+
 TEST(SiftBlocks, SameInputSameOutput) {
   const auto cases = test::variable_cases();
   const std::vector<Sample> in = maximal_poisson_disk_sample(*cases[0].field, {});

@@ -61,10 +61,10 @@ struct SiftStats {
 
 /// Sifts `samples` over `field.domain()`.
 /// When the field is constant and every sample has its radius, sifting runs on a background
-/// grid (no triangulation; about 160 bytes per point); otherwise, when the radii span at most
-/// a factor of 8 or so (block side max(2 r_min, r_max / 4) <= 16 r_min), on per-block sample
-/// lists (no triangulation either: SiftMethod::blocks); otherwise on a CGAL regular
-/// triangulation. All judge a pair exactly (see sift.cpp); SiftStats::method tells which ran.
+/// grid (no triangulation; about 160 bytes per point); otherwise, when the radii (the input's
+/// and the field's) span at most a factor of 64 (block side max(2 r_min, r_max / 4) <=
+/// 16 r_min), on per-block sample lists (no triangulation either: SiftMethod::blocks);
+/// otherwise on a CGAL regular triangulation. All judge a pair exactly (see sift.cpp); SiftStats::method tells which ran.
 /// Preconditions: the samples lie in the domain, are conflict-free and cover it (callers that
 /// accept foreign input check first with checks.hpp); r_i is the sample's own radius.
 /// Throws InvalidArgument for a sample outside the domain or a radius that is not finite > 0.
