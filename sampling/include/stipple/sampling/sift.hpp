@@ -18,7 +18,9 @@ enum class PairOrder {
   shortest_first,  // shortest regular-triangulation edges first
   random,          // a random permutation of the edges
   sweep,           // edges in the order of their midpoints' x, within strips 32 r_max high
-                   // taken bottom to top (the same density as one sweep, cache-friendly)
+                   // taken bottom to top (the same density as one sweep, cache-friendly);
+                   // the grid and block paths sweep their cells the same way, trying each
+                   // sample met with its partners as they come
 };
 
 /// Where, inside the region of valid replacements, the new point o is drawn.
