@@ -822,7 +822,10 @@ class GridSifter {
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
     const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
     const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
-    near_storage_.resize(pair_side * pair_side);
+    // ... and 8 r for the candidates shared by u's partners.
+    const std::size_t shared_side = static_cast<std::size_t>(8.00002 * r * inv_cell_) + 3;
+    near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
+    shared_.reserve(shared_side * shared_side);
     partner_storage_.resize(2 * partner_side * partner_side);
   }
 
@@ -1016,13 +1019,19 @@ class GridSifter {
           partners(u, su.x, su.y, [&](const Slot& v) {
             return !v.dirty || sweep_key(v.x, v.y) > key;
           });
-          // Only a replacement changes the grid, and it removes u: the partners stay valid.
+          // Only a replacement changes the grid, and it removes u: the partners stay valid,
+          // and so do the candidates of N, gathered once for all of u's partners.
+          bool gathered = false;
           for (const Slot& v : partners_) {
             if (far_end_rejects(su, v)) {
               ++stats.pairs_tried;
               continue;
             }
-            const Outcome outcome = try_pair(su, v);
+            if (!gathered) {
+              gather_shared(su);
+              gathered = true;
+            }
+            const Outcome outcome = try_pair(su, v, true);
             count(outcome, stats);
             if (outcome != Outcome::kept) break;
           }
@@ -1367,7 +1376,29 @@ class GridSifter {
     return false;
   }
 
-  Outcome try_pair(const Slot sp, const Slot sq) {
+  // The occupied cells within 4 r of u (a little more), into shared_: every disk within 2 r
+  // of u or of a partner of u (which is within 2 r of u).
+  void gather_shared(const Slot& u) {
+    shared_.clear();
+    const double reach = 4 * r_ * (1 + 2e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+    const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
+      const double dy = std::max({0.0, row_y0 - u.y, u.y - row_y1});
+      if (dy >= reach) continue;
+      const double w = std::sqrt(reach2 - dy * dy) + slack;
+      const std::size_t cx0 = column_of(u.x - w), cx1 = column_of(u.x + w);
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        if (s.index == kNoIndex) continue;
+        shared_.push_back({s.x, s.y, static_cast<std::uint32_t>(cy * columns_ + cx), 0});
+      }
+    }
+  }
+
+  // `shared`: take N from shared_ (gather_shared of sp) instead of scanning the grid.
+  Outcome try_pair(const Slot sp, const Slot sq, bool shared = false) {
     const std::uint32_t p = sp.index, q = sq.index;
     const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -1381,7 +1412,21 @@ class GridSifter {
     // uncovered).
     // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
-    {
+    if (shared) {
+      Disk* out = near_storage_.data();
+      std::size_t n = 0;
+      for (const Disk& c : shared_) {
+        const double x = c.x - origin_.x, y = c.y - origin_.y;
+        const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+        const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+        const bool take =
+            ((dp < gather2_) | (dq < gather2_)) & (c.index != cell_p) & (c.index != cell_q);
+        out[n] = {x, y, c.index, 0};
+        n += take;
+        conflict |= take & ((dp < r2_) | (dq < r2_));
+      }
+      near_ = std::span<Disk>(out, n);
+    } else {
       const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
       const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
       const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
@@ -1468,6 +1513,7 @@ class GridSifter {
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
   std::span<Disk> near_;  // N, in near_storage_
+  std::vector<Disk> shared_;  // gather_shared: absolute coordinates, index = cell
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
