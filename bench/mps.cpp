@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +18,14 @@
 using namespace stipple;
 
 namespace {
+
+/// CPU seconds of this process: the benchmarks run on one thread, and on a shared machine the
+/// CPU time is the steadier measure (on an idle one it equals the wall time).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -74,7 +83,8 @@ std::vector<Sample> bridson(Domain d, double r, std::uint64_t seed, int tries = 
 
 struct Run {
   std::size_t points;
-  double seconds;
+  double seconds;  // CPU
+  double wall;
   double bytes_per_point;
 };
 
@@ -82,11 +92,21 @@ Run run_mps(const SizingField& field, std::uint64_t seed) {
   MpsOptions options;
   options.seed = seed;
   const std::size_t baseline = bench::reset_peak();
-  const double t0 = now_seconds();
+  const double w0 = now_seconds(), t0 = cpu_seconds();
   const auto samples = maximal_poisson_disk_sample(field, options);
-  const double t1 = now_seconds();
+  const double t1 = cpu_seconds(), w1 = now_seconds();
   const double peak = double(bench::peak_bytes.load() - baseline);
-  return {samples.size(), t1 - t0, peak / double(samples.size())};
+  return {samples.size(), t1 - t0, w1 - w0, peak / double(samples.size())};
+}
+
+/// The fastest of `runs` runs (other seeds), as benchmarks usually report.
+Run best_of(const SizingField& field, std::uint64_t seed, int runs) {
+  Run best = run_mps(field, seed);
+  for (int k = 1; k < runs; ++k) {
+    const Run r = run_mps(field, seed + std::uint64_t(k));
+    if (r.points / r.seconds > best.points / best.seconds) best = r;
+  }
+  return best;
 }
 
 }  // namespace
@@ -120,19 +140,21 @@ int main(int argc, char** argv) {
     const double side = quick ? 400 : 1000;
     ConstantSizing field({side, side}, 1);
     const Run mps = run_mps(field, 1);
-    const double t0 = now_seconds();
+    const double t0 = cpu_seconds();
     const auto b = bridson({side, side}, 1, 1);
-    const double t1 = now_seconds();
+    const double t1 = cpu_seconds();
     const auto coverage = uncovered_power_vertices(b, {side, side});
-    std::printf("mps:     %zu points in %.3f s = %.0f points/s, %.1f peak bytes/point\n",
-                mps.points, mps.seconds, mps.points / mps.seconds, mps.bytes_per_point);
-    std::printf("bridson: %zu points in %.3f s = %.0f points/s (30 tries, not maximal: %zu "
+    std::printf("mps:     %zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak "
+                "bytes/point\n",
+                mps.points, mps.seconds, mps.wall, mps.points / mps.seconds, mps.bytes_per_point);
+    std::printf("bridson: %zu points in %.3f s CPU = %.0f points/s (30 tries, not maximal: %zu "
                 "uncovered power vertices)\n",
                 b.size(), t1 - t0, b.size() / (t1 - t0), coverage.uncovered);
     std::printf("ratio mps/bridson time: %.2f\n", mps.seconds / (t1 - t0));
   }
 
-  std::printf("\n== linearity, r = 1 (points/s should stay within 25%%)\n");
+  std::printf("\n== linearity, r = 1 (points/s should stay within 25%%; CPU time, best of 3 "
+              "below 4M)\n");
   {
     std::vector<double> targets = {1e5, 1e6, 4e6};
     if (quick) targets = {1e5, 4e5};
@@ -140,11 +162,12 @@ int main(int argc, char** argv) {
     for (double n : targets) {
       const double side = std::sqrt(n / 0.70);
       ConstantSizing field({side, side}, 1);
-      const Run run = run_mps(field, 7);
+      const Run run = best_of(field, 7, n < 2e6 ? 3 : 1);
       const double rate = run.points / run.seconds;
       if (first == 0) first = rate;
-      std::printf("%8zu points: %.3f s, %.0f points/s (%.2f of the first), %.1f bytes/point\n",
-                  run.points, run.seconds, rate, rate / first, run.bytes_per_point);
+      std::printf("%8zu points: %.3f s CPU (%.3f s wall), %.0f points/s (%.2f of the first), "
+                  "%.1f bytes/point\n",
+                  run.points, run.seconds, run.wall, rate, rate / first, run.bytes_per_point);
     }
   }
 
@@ -160,8 +183,8 @@ int main(int argc, char** argv) {
     }
     GridSizing field(n, n, 1, 1, radii);
     const Run run = run_mps(field, 3);
-    std::printf("%zu points in %.3f s = %.0f points/s, %.1f peak bytes/point\n", run.points,
-                run.seconds, run.points / run.seconds, run.bytes_per_point);
+    std::printf("%zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak bytes/point\n",
+                run.points, run.seconds, run.wall, run.points / run.seconds, run.bytes_per_point);
   }
   return 0;
 }
