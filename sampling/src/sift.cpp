@@ -1328,10 +1328,15 @@ class GridSifter {
     hull_.swap(hull_out_);
   }
 
-  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample.
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
+  // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
-    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
+    const double reach = r_;
+    const double x0 = std::max(box_x0_, box_x1_ - reach), x1 = std::min(box_x1_, box_x0_ + reach);
+    const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
+    if (!(x0 <= x1 && y0 <= y1)) return false;
+    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
+    double side = std::max(x1 - x0, y1 - y0);
     if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
     squares_.clear();
     squares_.push_back({gx0, gy0});
@@ -2206,10 +2211,15 @@ class VarSifter {
     hull_.swap(hull_out_);
   }
 
-  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample.
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
+  // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
-    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
+    const double reach = r_max_;
+    const double x0 = std::max(box_x0_, box_x1_ - reach), x1 = std::min(box_x1_, box_x0_ + reach);
+    const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
+    if (!(x0 <= x1 && y0 <= y1)) return false;
+    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
+    double side = std::max(x1 - x0, y1 - y0);
     if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
     squares_.clear();
     squares_.push_back({gx0, gy0});
