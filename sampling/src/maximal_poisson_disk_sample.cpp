@@ -1,7 +1,6 @@
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -568,7 +567,7 @@ class Sampler {
         if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here)) mask |= 1u << c;
       }
       survivors[k] = std::uint8_t(mask);
-      count += std::popcount(mask);
+      count += (0x4332322132212110ull >> (4 * mask)) & 0xF;  // popcount of 4 bits, inline
     }
     children.clear();
     children.reserve(count);
