@@ -1663,7 +1663,7 @@ class VarSifter {
               }
               const Sample su = samples_[u];
               partners_.clear();
-              double reach = 0;
+              double reach = su.r;  // N holds the disks meeting D_u too
               scan(su.x, su.y, su.r, [&](const Entry& e) {
                 const std::uint32_t v = e.index;
                 if (v == u) return;
@@ -1678,7 +1678,8 @@ class VarSifter {
                 reach = std::max(reach, std::sqrt(d2) + e.r);
               });
               if (partners_.empty()) continue;
-              // Every disk meeting D_u or D_v lies within reach + its radius of u.
+              // Every disk meeting D_u or D_v lies within reach + its radius of u
+              // (reach >= r_u, and >= |u - v| + r_v for every partner v).
               cands_.clear();
               reach *= 1 + 1e-6;
               scan(su.x, su.y, reach, [&](const Entry& e) {

@@ -107,6 +107,36 @@ TEST(SiftBlocks, ForeignRadiiOnTheBlockPath) {
   EXPECT_LT(out.size(), in.size());
 }
 
+// A few disks three times the others' size: big disks with small partners near their centres
+// (the pair's neighbours reach farther from the big one than from the small one).
+TEST(SiftBlocks, BigDisksAmongSmallOnes) {
+  ConstantSizing field(Domain{50, 40}, 1.5);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    MpsOptions mps_options;
+    mps_options.seed = seed;
+    const std::vector<Sample> mps = maximal_poisson_disk_sample(field, mps_options);
+    std::vector<Sample> in;
+    for (const Sample& m : mps) {
+      bool near_big = false;
+      for (const Sample& t : in) {
+        near_big |= t.r > 1.5 && (t.x - m.x) * (t.x - m.x) + (t.y - m.y) * (t.y - m.y) < 7 * 7;
+      }
+      in.push_back({m.x, m.y, near_big ? m.r : 3 * m.r});
+    }
+    ASSERT_TRUE(find_conflicts(in).empty());
+    for (PairOrder order : {PairOrder::sweep, PairOrder::random}) {
+      SiftOptions options;
+      options.seed = seed;
+      options.order = order;
+      options.validate_triangulation = true;
+      SiftStats stats;
+      const std::vector<Sample> out = sift(in, field, options, &stats);
+      EXPECT_EQ(stats.method, SiftMethod::blocks);
+      expect_valid(in, out, field.domain(), stats);
+    }
+  }
+}
+
 TEST(SiftBlocks, EmptyAndSinglePointInputs) {
   const auto cases = test::variable_cases();
   const SizingField& field = *cases[0].field;
