@@ -5,6 +5,7 @@
 // pages remove most of those misses. Small arrays and other systems use plain new.
 
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <vector>
 
@@ -13,6 +14,19 @@
 #endif
 
 namespace stipple::detail {
+
+/// Asks for huge pages over the whole 2 MiB pages inside [p, p + bytes) that are not yet
+/// touched (for a buffer allocated elsewhere, e.g. a std::vector that is returned).
+inline void advise_huge_pages(void* p, std::size_t bytes) {
+#if defined(__linux__)
+  constexpr std::uintptr_t page = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
+  if (bytes >= (std::size_t(16) << 20) && end > begin) {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#endif
+}
 
 template <class T>
 struct HugePageAllocator {

@@ -46,8 +46,8 @@ struct DeepSquare {
 
 /// Sorts 64-bit keys by their high 32 bits, keeping the order of equal high halves (LSD radix
 /// sort, 11 bits a pass, as many passes as `bound` (> every high half) needs).
-void sort_by_high_half(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch,
-                       std::uint64_t bound) {
+template <class Keys>
+void sort_by_high_half(Keys& keys, Keys& scratch, std::uint64_t bound) {
   constexpr int digit = 11;
   constexpr std::size_t buckets = std::size_t(1) << digit;
   scratch.resize(keys.size());
@@ -134,6 +134,7 @@ class Sampler {
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
     out.reserve(count_);
+    detail::advise_huge_pages(out.data(), count_ * sizeof(Sample));
     for (std::size_t k = 0; k < cells_.size(); ++k) {
       if (std::isfinite(cells_[k].x)) out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
     }
@@ -550,7 +551,7 @@ class Sampler {
     const double side = std::ldexp(cell_, -level), half = side / 2;
     // The surviving children of each square as 4 bits, then exactly as many children: the
     // lists are the sampler's largest arrays after the grid.
-    std::vector<std::uint8_t> survivors(squares.size());
+    detail::HugeVector<std::uint8_t> survivors(squares.size());
     std::size_t count = 0;
     for (std::size_t k = 0; k < squares.size(); ++k) {
       const Square& q = squares[k];
@@ -628,12 +629,12 @@ class Sampler {
   detail::HugeVector<CompactSquare> squares_;
   std::vector<std::size_t> candidates_;  // scratch of gather_candidates
   // Scratch of throw_darts.
-  std::vector<std::uint64_t> keys_, scratch_keys_;
-  std::vector<Candidate> candidates_of_round_;
+  detail::HugeVector<std::uint64_t> keys_, scratch_keys_;
+  detail::HugeVector<Candidate> candidates_of_round_;
   std::vector<std::size_t> settled_;
   std::vector<std::size_t> window_starts_;
-  std::vector<std::uint32_t> group_;
-  std::vector<std::uint64_t> group_keys_;
+  detail::HugeVector<std::uint32_t> group_;
+  detail::HugeVector<std::uint64_t> group_keys_;
   double round_fraction_ = 1.0 / 32;  // darts of a round per live entry
   std::size_t dead_since_compaction_ = 0;
   std::size_t count_ = 0;
