@@ -131,7 +131,26 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   const bool straight_alpha = spec.straight_alpha;
   const bool linear = spec.linear;
   const int color_channels = (nc >= 3 && alpha != 1 && alpha != 2) ? 3 : 1;
-  auto to_linear = [&](float v) { return linear ? double(clean(v)) : srgb_to_linear(clean(v)); };
+  // An 8-bit file gives the floats k / 255; their decodings are looked up (the same numbers,
+  // without a pow per channel). Other values are decoded as they come.
+  struct SrgbTable {
+    float key[256];
+    double value[256];
+  };
+  static const SrgbTable table = [] {
+    SrgbTable t;
+    for (int k = 0; k < 256; ++k) {
+      t.key[k] = float(k) * (1.0f / 255.0f);
+      t.value[k] = srgb_to_linear(t.key[k]);
+    }
+    return t;
+  }();
+  auto to_linear = [&](float v) {
+    const float c = clean(v);
+    if (linear) return double(c);
+    const int k = int(c * 255.0f + 0.5f);
+    return table.key[k] == c ? table.value[k] : srgb_to_linear(c);
+  };
   const double paper_y = 0.2126 * srgb_to_linear(tone.paper[0]) +
                          0.7152 * srgb_to_linear(tone.paper[1]) +
                          0.0722 * srgb_to_linear(tone.paper[2]);
