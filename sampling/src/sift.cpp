@@ -87,6 +87,81 @@ double cross(const Vec& o, const Vec& a, const Vec& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+// Convex hull of `points` into `hull` (monotone chain; `scratch` is reused storage). Covering
+// the hull of a void's corners covers them all.
+void convex_hull(const std::vector<Vec>& points, std::vector<Vec>& hull,
+                 std::vector<Vec>& scratch) {
+  hull.assign(points.begin(), points.end());
+  std::sort(hull.begin(), hull.end(),
+            [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  const std::size_t n = hull.size();
+  if (n < 3) return;
+  scratch.resize(2 * n);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k >= 2 && cross(scratch[k - 2], scratch[k - 1], hull[i]) <= 0) --k;
+    scratch[k++] = hull[i];
+  }
+  for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(scratch[k - 2], scratch[k - 1], hull[i - 1]) <= 0) --k;
+    scratch[k++] = hull[i - 1];
+  }
+  scratch.resize(k > 1 ? k - 1 : k);
+  hull.swap(scratch);
+}
+
+// The flat-quadtree search for a replacement o shared by the sifters: starts from the square
+// of `side` at (gx0, gy0) (global coordinates), keeps the squares `survives(x0, y0, side)`
+// accepts, throws darts judged by `judge(ox, oy)` (slack > 0 when valid), and halves the
+// squares until a valid o is found or the search gives up. Returns whether one was found.
+template <class Survives, class Judge>
+bool quadtree_search(double gx0, double gy0, double side, Rng& rng, Placement placement,
+                     std::vector<Square>& squares, std::vector<Square>& children,
+                     Survives&& survives, Judge&& judge, Vec& found) {
+  if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
+  squares.clear();
+  squares.push_back({gx0, gy0});
+  int valid = 0;
+  double best_slack = 0;
+  for (int level = 0; level <= kMaxLevels; ++level) {
+    std::size_t kept = 0;
+    for (const Square& s : squares) {
+      if (survives(s.x0, s.y0, side)) squares[kept++] = s;
+    }
+    squares.resize(kept);
+    if (kept == 0) return false;
+    const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
+    for (std::size_t d = 0; d < darts; ++d) {
+      const Square& s = squares[rng.below(kept)];
+      const double ox = s.x0 + side * rng.uniform();
+      const double oy = s.y0 + side * rng.uniform();
+      const double slack = judge(ox, oy);
+      if (slack <= 0) continue;
+      if (placement == Placement::uniform) {
+        found = {ox, oy};
+        return true;
+      }
+      if (slack > best_slack) {
+        best_slack = slack;
+        found = {ox, oy};
+      }
+      if (++valid == kMaxSlackCandidates) return true;
+    }
+    if (valid > 0) return true;
+    if (kept * 4 > kMaxSquares) return false;
+    side *= 0.5;
+    children.clear();
+    for (const Square& s : squares) {
+      children.push_back({s.x0, s.y0});
+      children.push_back({s.x0 + side, s.y0});
+      children.push_back({s.x0, s.y0 + side});
+      children.push_back({s.x0 + side, s.y0 + side});
+    }
+    squares.swap(children);
+  }
+  return false;
+}
+
 void validate(std::span<const Sample> samples, const Domain& domain) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& s = samples[i];
@@ -435,23 +510,7 @@ class Sifter {
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
   void corner_hull() {
-    hull_.assign(corners_.begin(), corners_.end());
-    std::sort(hull_.begin(), hull_.end(),
-              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    const std::size_t n = hull_.size();
-    if (n < 3) return;
-    hull_out_.resize(2 * n);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
-      hull_out_[k++] = hull_[i];
-    }
-    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
-      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
-      hull_out_[k++] = hull_[i - 1];
-    }
-    hull_out_.resize(k > 1 ? k - 1 : k);
-    hull_.swap(hull_out_);
+    convex_hull(corners_, hull_, hull_out_);
   }
 
   // Candidate o (global coordinates); returns the slack (> 0) when valid, else a value <= 0.
@@ -521,49 +580,11 @@ class Sifter {
   // Flat-quadtree search for o inside the corners' box. Returns false when none was found.
   bool resample(Vec& found) {
     const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
-    double side = std::max(box_x1_ - box_x0_, box_y1_ - box_y0_);
-    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
-    squares_.clear();
-    squares_.push_back({gx0, gy0});
-    int valid = 0;
-    double best_slack = 0;
-    for (int level = 0; level <= kMaxLevels; ++level) {
-      std::size_t kept = 0;
-      for (const Square& s : squares_) {
-        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
-      }
-      squares_.resize(kept);
-      if (kept == 0) return false;
-      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
-      for (std::size_t d = 0; d < darts; ++d) {
-        const Square& s = squares_[rng_.below(kept)];
-        const double ox = s.x0 + side * rng_.uniform();
-        const double oy = s.y0 + side * rng_.uniform();
-        const double slack = judge(ox, oy);
-        if (slack <= 0) continue;
-        if (options_.placement == Placement::uniform) {
-          found = {ox, oy};
-          return true;
-        }
-        if (slack > best_slack) {
-          best_slack = slack;
-          found = {ox, oy};
-        }
-        if (++valid == kMaxSlackCandidates) return true;
-      }
-      if (valid > 0) return true;
-      if (kept * 4 > kMaxSquares) return false;
-      side *= 0.5;
-      children_.clear();
-      for (const Square& s : squares_) {
-        children_.push_back({s.x0, s.y0});
-        children_.push_back({s.x0 + side, s.y0});
-        children_.push_back({s.x0, s.y0 + side});
-        children_.push_back({s.x0 + side, s.y0 + side});
-      }
-      squares_.swap(children_);
-    }
-    return false;
+    return quadtree_search(
+        gx0, gy0, std::max(box_x1_ - box_x0_, box_y1_ - box_y0_), rng_, options_.placement,
+        squares_, children_,
+        [this](double x, double y, double side) { return square_survives(x, y, side); },
+        [this](double x, double y) { return judge(x, y); }, found);
   }
 
   // N into near_, and into ring_ the pairs of N consecutive around p or q (the pairs whose
@@ -1309,23 +1330,7 @@ class GridSifter {
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
   void corner_hull() {
-    hull_.assign(corners_.begin(), corners_.end());
-    std::sort(hull_.begin(), hull_.end(),
-              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    const std::size_t n = hull_.size();
-    if (n < 3) return;
-    hull_out_.resize(2 * n);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
-      hull_out_[k++] = hull_[i];
-    }
-    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
-      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
-      hull_out_[k++] = hull_[i - 1];
-    }
-    hull_out_.resize(k > 1 ? k - 1 : k);
-    hull_.swap(hull_out_);
+    convex_hull(corners_, hull_, hull_out_);
   }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
@@ -1336,49 +1341,10 @@ class GridSifter {
     const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
     if (!(x0 <= x1 && y0 <= y1)) return false;
     const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
-    double side = std::max(x1 - x0, y1 - y0);
-    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
-    squares_.clear();
-    squares_.push_back({gx0, gy0});
-    int valid = 0;
-    double best_slack = 0;
-    for (int level = 0; level <= kMaxLevels; ++level) {
-      std::size_t kept = 0;
-      for (const Square& s : squares_) {
-        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
-      }
-      squares_.resize(kept);
-      if (kept == 0) return false;
-      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
-      for (std::size_t d = 0; d < darts; ++d) {
-        const Square& s = squares_[rng_.below(kept)];
-        const double ox = s.x0 + side * rng_.uniform();
-        const double oy = s.y0 + side * rng_.uniform();
-        const double slack = judge(ox, oy);
-        if (slack <= 0) continue;
-        if (options_.placement == Placement::uniform) {
-          found = {ox, oy};
-          return true;
-        }
-        if (slack > best_slack) {
-          best_slack = slack;
-          found = {ox, oy};
-        }
-        if (++valid == kMaxSlackCandidates) return true;
-      }
-      if (valid > 0) return true;
-      if (kept * 4 > kMaxSquares) return false;
-      side *= 0.5;
-      children_.clear();
-      for (const Square& s : squares_) {
-        children_.push_back({s.x0, s.y0});
-        children_.push_back({s.x0 + side, s.y0});
-        children_.push_back({s.x0, s.y0 + side});
-        children_.push_back({s.x0 + side, s.y0 + side});
-      }
-      squares_.swap(children_);
-    }
-    return false;
+    return quadtree_search(
+        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+        [this](double x, double y, double side) { return square_survives(x, y, side); },
+        [this](double x, double y) { return judge(x, y); }, found);
   }
 
   // The occupied cells within 4 r of u (a little more), into shared_: every disk within 2 r
@@ -2193,23 +2159,7 @@ class VarSifter {
   }
 
   void corner_hull() {
-    hull_.assign(corners_.begin(), corners_.end());
-    std::sort(hull_.begin(), hull_.end(),
-              [](const Vec& a, const Vec& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    const std::size_t n = hull_.size();
-    if (n < 3) return;
-    hull_out_.resize(2 * n);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      while (k >= 2 && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i]) <= 0) --k;
-      hull_out_[k++] = hull_[i];
-    }
-    for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
-      while (k >= t && cross(hull_out_[k - 2], hull_out_[k - 1], hull_[i - 1]) <= 0) --k;
-      hull_out_[k++] = hull_[i - 1];
-    }
-    hull_out_.resize(k > 1 ? k - 1 : k);
-    hull_.swap(hull_out_);
+    convex_hull(corners_, hull_, hull_out_);
   }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
@@ -2220,49 +2170,10 @@ class VarSifter {
     const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
     if (!(x0 <= x1 && y0 <= y1)) return false;
     const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
-    double side = std::max(x1 - x0, y1 - y0);
-    if (!(side > 0)) side = 1e-9 * (1 + std::abs(gx0) + std::abs(gy0));
-    squares_.clear();
-    squares_.push_back({gx0, gy0});
-    int valid = 0;
-    double best_slack = 0;
-    for (int level = 0; level <= kMaxLevels; ++level) {
-      std::size_t kept = 0;
-      for (const Square& s : squares_) {
-        if (square_survives(s.x0, s.y0, side)) squares_[kept++] = s;
-      }
-      squares_.resize(kept);
-      if (kept == 0) return false;
-      const std::size_t darts = std::max<std::size_t>(4, 2 * kept);
-      for (std::size_t d = 0; d < darts; ++d) {
-        const Square& s = squares_[rng_.below(kept)];
-        const double ox = s.x0 + side * rng_.uniform();
-        const double oy = s.y0 + side * rng_.uniform();
-        const double slack = judge(ox, oy);
-        if (slack <= 0) continue;
-        if (options_.placement == Placement::uniform) {
-          found = {ox, oy};
-          return true;
-        }
-        if (slack > best_slack) {
-          best_slack = slack;
-          found = {ox, oy};
-        }
-        if (++valid == kMaxSlackCandidates) return true;
-      }
-      if (valid > 0) return true;
-      if (kept * 4 > kMaxSquares) return false;
-      side *= 0.5;
-      children_.clear();
-      for (const Square& s : squares_) {
-        children_.push_back({s.x0, s.y0});
-        children_.push_back({s.x0 + side, s.y0});
-        children_.push_back({s.x0, s.y0 + side});
-        children_.push_back({s.x0 + side, s.y0 + side});
-      }
-      squares_.swap(children_);
-    }
-    return false;
+    return quadtree_search(
+        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+        [this](double x, double y, double side) { return square_survives(x, y, side); },
+        [this](double x, double y) { return judge(x, y); }, found);
   }
 
   // Tries to replace p and q; `candidates`, when given, holds every live disk that can meet
