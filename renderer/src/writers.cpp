@@ -19,6 +19,7 @@
 #include <memory>
 #include <numbers>
 #include <span>
+#include <vector>
 #include <string_view>
 
 #include <sys/mman.h>
@@ -133,6 +134,49 @@ void add_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> 
   }
 }
 
+// Round dots as PDF draws them most compactly: a zero-length stroke with round caps, which
+// PDF paints as a filled circle of the line width (ISO 32000-1, 8.5.3.2). "x y m x y l" is a
+// sixth of the path of a four-Bezier circle, so Cairo writes and compresses a sixth as much.
+// A stroke has one width, so this pays only for runs of equal radii (dots sized by density
+// spacing alone); dots whose radius few others share are filled circles as before.
+void add_round_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
+  constexpr std::size_t kMinRun = 64;
+  std::vector<std::size_t> order(dots.begin(), dots.end());
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return drawing.dots[a].radius < drawing.dots[b].radius;
+  });
+  std::vector<std::size_t> filled;
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (std::size_t start = 0; start < order.size();) {
+    const double radius = drawing.dots[order[start]].radius;
+    std::size_t end = start;
+    while (end < order.size() && drawing.dots[order[end]].radius == radius) ++end;
+    if (end - start < kMinRun) {
+      filled.insert(filled.end(), order.begin() + std::ptrdiff_t(start),
+                    order.begin() + std::ptrdiff_t(end));
+    } else {
+      cairo_set_line_width(cr, 2 * radius);
+      for (std::size_t i = start; i < end; i += kDotsPerPath) {
+        for (std::size_t j = i; j < std::min(end, i + kDotsPerPath); ++j) {
+          const Dot& d = drawing.dots[order[j]];
+          cairo_move_to(cr, d.x, d.y);
+          cairo_line_to(cr, d.x, d.y);
+        }
+        cairo_stroke(cr);
+      }
+    }
+    start = end;
+  }
+  cairo_restore(cr);
+  std::sort(filled.begin(), filled.end());  // back in drawing order
+  for (std::size_t start = 0; start < filled.size(); start += kDotsPerPath) {
+    add_dots(cr, drawing,
+             std::span(filled).subspan(start, std::min(kDotsPerPath, filled.size() - start)));
+    cairo_fill(cr);
+  }
+}
+
 // Cairo user units of `units_per_mm` (points for PDF, pixels for raster) to drawing units.
 void set_drawing_transform(cairo_t* cr, const Placement& pl, double units_per_mm) {
   cairo_scale(cr, units_per_mm, units_per_mm);
@@ -177,6 +221,10 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const Ink
     const auto dots = groups.dots_of(k);
     if (dots.empty()) continue;
     set_color(cr, groups.inks[k].color);
+    if (drawing.shape == DotShape::circle) {
+      add_round_dots(cr, drawing, dots);
+      continue;
+    }
     for (std::size_t start = 0; start < dots.size(); start += kDotsPerPath) {
       add_dots(cr, drawing, dots.subspan(start, std::min(kDotsPerPath, dots.size() - start)));
       cairo_fill(cr);

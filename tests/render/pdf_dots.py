@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Counts the closed subpaths (the dots: Cairo closes each circle with `h`) in a PDF's content
-streams, after inflating them. Prints the count."""
+"""Counts the dots in a PDF's content streams, after inflating them, and prints the count. A dot
+is a closed subpath (Cairo closes each filled circle or square with `h`) or a zero-length
+subpath `x y m x y l`, which a stroke with round caps paints as a disk."""
 import re
 import sys
 import zlib
@@ -14,4 +15,5 @@ for m in re.finditer(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S):
     except zlib.error:
         pass
     count += len(re.findall(rb"(?<![A-Za-z])h(?![A-Za-z])", body))
+    count += len(re.findall(rb"(?<![-\d.])(-?[\d.]+)\s+(-?[\d.]+)\s+m\s+\1\s+\2\s+l(?![A-Za-z])", body))
 print(count)
