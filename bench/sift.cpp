@@ -2,12 +2,16 @@
 // the paper's stippling field of camera.png, speed against MPS generation, linearity from
 // 100k to 4M points, peak bytes per point, and the pair-order / placement table with spectra.
 // Usage: bench_sift [density|camera|speed|table]... [--quick]   (no section: all of them)
+//        bench_sift digest DIR: hashes of the outputs of many configurations (all three paths,
+//        every order and placement), inputs cached in DIR so that a change of the sampler does
+//        not change them: run before and after a change of sift to show byte-identical output.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <ctime>
 #include <string>
@@ -285,6 +289,117 @@ void table(bool quick) {
       " 36 sector means around the peak; spike: max / mean on that ring)\n\n");
 }
 
+// --- digest: FNV-1a of the outputs, inputs cached in a directory ----------------------------
+
+std::uint64_t fnv(const std::vector<Sample>& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(s.data());
+  for (std::size_t i = 0; i < s.size() * sizeof(Sample); ++i) {
+    h = (h ^ bytes[i]) * 1099511628211ull;
+  }
+  return h;
+}
+
+std::vector<Sample> cached_input(const std::string& dir, const std::string& name,
+                                 const SizingField& field, std::uint64_t seed) {
+  const std::string path = dir + "/" + name + ".bin";
+  std::vector<Sample> in;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fseek(f, 0, SEEK_END);
+    const long bytes = std::ftell(f);
+    std::fseek(f, 0, SEEK_SET);
+    in.resize(std::size_t(bytes) / sizeof(Sample));
+    const std::size_t got = std::fread(in.data(), sizeof(Sample), in.size(), f);
+    std::fclose(f);
+    if (got == in.size()) return in;
+  }
+  MpsOptions mps;
+  mps.seed = seed;
+  in = maximal_poisson_disk_sample(field, mps);
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(in.data(), sizeof(Sample), in.size(), f);
+    std::fclose(f);
+  }
+  return in;
+}
+
+void digest_one(const std::string& dir, const std::string& name, const SizingField& field,
+                std::uint64_t seed, const SiftOptions& options) {
+  const auto in = cached_input(dir, name, field, seed);
+  SiftStats stats;
+  const double t0 = cpu_seconds();
+  const auto out = sift(in, field, options, &stats);
+  const double t = cpu_seconds() - t0;
+  std::printf("%-34s order %d placement %d: %8zu -> %8zu  tried %9zu  method %d  %016llx  %.2f s\n",
+              name.c_str(), int(options.order), int(options.placement), in.size(), out.size(),
+              stats.pairs_tried, int(stats.method), static_cast<unsigned long long>(fnv(out)), t);
+}
+
+void digest(const std::string& dir) {
+  std::printf("== digest (inputs cached in %s) ==\n", dir.c_str());
+  for (PairOrder order : {PairOrder::sweep, PairOrder::random, PairOrder::shortest_first}) {
+    for (Placement placement : {Placement::uniform, Placement::max_slack}) {
+      for (int seed = 1; seed <= 3; ++seed) {
+        ConstantSizing field(Domain{40 + 7.0 * seed, 30 + 3.0 * seed}, 1);
+        SiftOptions options;
+        options.seed = seed;
+        options.order = order;
+        options.placement = placement;
+        digest_one(dir, "const-small-" + std::to_string(seed), field, seed, options);
+      }
+    }
+  }
+  {
+    const double side = std::sqrt(1e6 / 0.7);
+    ConstantSizing field(Domain{side, side}, 1);
+    digest_one(dir, "const-1M", field, 1, {});
+  }
+  {
+    const double side = std::sqrt(1e5 / 0.7);
+    ConstantSizing field(Domain{side, 0.5 * side}, 0.7);
+    SiftOptions options;
+    options.seed = 9;
+    digest_one(dir, "const-100k", field, 9, options);
+  }
+  // Variable radii on a smooth synthetic field (blocks path) and a wide one (triangulation).
+  for (double span : {9.0, 100.0}) {
+    const int columns = 300, rows = 200;
+    std::vector<float> radii(std::size_t(columns) * rows);
+    for (int j = 0; j < rows; ++j) {
+      for (int i = 0; i < columns; ++i) {
+        const double g = 0.5 + 0.5 * std::sin(0.11 * i) * std::cos(0.07 * j);
+        radii[std::size_t(j) * columns + i] = float(0.5 * (1 + span * g * g * g * g));
+      }
+    }
+    GridSizing field(columns, rows, 1.0, 1.0, radii);
+    for (PairOrder order : {PairOrder::sweep, PairOrder::random, PairOrder::shortest_first}) {
+      for (Placement placement : {Placement::uniform, Placement::max_slack}) {
+        SiftOptions options;
+        options.seed = 5;
+        options.order = order;
+        options.placement = placement;
+        digest_one(dir, "var-" + std::to_string(int(span)), field, 5, options);
+        if (span > 100) break;
+      }
+      if (span > 100) break;
+    }
+  }
+#if STIPPLE_BENCH_HAS_SIZING
+  const std::string path = std::string(STIPPLE_SHARED_DIR) + "/images/camera.png";
+  const sizing::GrayImage image = sizing::load_gray_image(path);
+  const GridSizing field = sizing::stippling_sizing_field(image, std::sqrt(2.0), 9);
+  for (PairOrder order : {PairOrder::sweep, PairOrder::random, PairOrder::shortest_first}) {
+    for (Placement placement : {Placement::uniform, Placement::max_slack}) {
+      SiftOptions options;
+      options.order = order;
+      options.placement = placement;
+      digest_one(dir, "camera", field, 1, options);
+    }
+  }
+#endif
+  std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -293,6 +408,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
+    } else if (std::strcmp(argv[i], "digest") == 0 && i + 1 < argc) {
+      digest(argv[++i]);
+      return 0;
     } else {
       sections.push_back(argv[i]);
     }
