@@ -1,6 +1,7 @@
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -45,18 +46,22 @@ struct DeepSquare {
 };
 
 /// Sorts 64-bit keys by their high 32 bits, keeping the order of equal high halves (LSD radix
-/// sort, 11 bits a pass, as many passes as `bound` (> every high half) needs).
+/// sort in as few passes of at most 12 bits as `bound` (> every high half) needs, the bits
+/// spread evenly over them: a 24-bit bound takes two passes of 12, not three of 11).
 template <class Keys>
 void sort_by_high_half(Keys& keys, Keys& scratch, std::uint64_t bound) {
-  constexpr int digit = 11;
-  constexpr std::size_t buckets = std::size_t(1) << digit;
+  const int bits = bound > 1 ? std::bit_width(bound - 1) : 0;
+  if (bits == 0) return;
+  const int passes = (bits + 11) / 12;
+  const int digit = (bits + passes - 1) / passes;
+  const std::size_t buckets = std::size_t(1) << digit;
   scratch.resize(keys.size());
-  std::size_t count[buckets];
-  for (int shift = 32; shift < 64 && (bound - 1) >> (shift - 32) != 0; shift += digit) {
+  std::size_t count[std::size_t(1) << 12];
+  for (int pass = 0, shift = 32; pass < passes; ++pass, shift += digit) {
     std::fill(count, count + buckets, 0);
     for (std::uint64_t k : keys) ++count[(k >> shift) & (buckets - 1)];
     std::size_t sum = 0;
-    for (std::size_t& c : count) sum += std::exchange(c, sum);
+    for (std::size_t b = 0; b < buckets; ++b) sum += std::exchange(count[b], sum);
     for (std::uint64_t k : keys) scratch[count[(k >> shift) & (buckets - 1)]++] = k;
     keys.swap(scratch);
   }
@@ -123,14 +128,13 @@ class Sampler {
 
   std::vector<Sample> run() {
     first_pass();
+    // The first pass's rounds are the largest (a round is a share of its list): the
+    // refinement's smaller ones start with smaller scratch, which keeps the peak down.
+    release_round_scratch();
     refine_passes();
-    // The round scratch is not needed for the output.
-    release(keys_);
-    release(scratch_keys_);
-    release(candidates_of_round_);
-    release(group_);
-    release(group_keys_);
-    release(settled_);
+    // Nor is any scratch needed for the output.
+    release_round_scratch();
+    release(squares_);
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
     out.reserve(count_);
@@ -143,6 +147,15 @@ class Sampler {
   }
 
  private:
+  void release_round_scratch() {
+    release(keys_);
+    release(scratch_keys_);
+    release(candidates_of_round_);
+    release(group_);
+    release(group_keys_);
+    release(settled_);
+  }
+
   double radius_of(std::size_t cell) const {
     if constexpr (kConstant) {
       return rmin_;
@@ -550,7 +563,9 @@ class Sampler {
               int level) {
     const double side = std::ldexp(cell_, -level), half = side / 2;
     // The surviving children of each square as 4 bits, then exactly as many children: the
-    // lists are the sampler's largest arrays after the grid.
+    // lists are the sampler's largest arrays after the grid. The two lists keep their
+    // capacity from level to level (they shrink), so a level faults in no fresh pages for
+    // them (the kernel's zeroing of those pages was a tenth of the time at 4M points).
     detail::HugeVector<std::uint8_t> survivors(squares.size());
     std::size_t count = 0;
     for (std::size_t k = 0; k < squares.size(); ++k) {
@@ -579,7 +594,6 @@ class Sampler {
     }
     release(survivors);
     squares.swap(children);
-    release(children);
     const std::uint64_t darts =
         static_cast<std::uint64_t>(options_.darts_per_square * double(squares.size())) + 1;
     throw_darts(squares, darts, half, false);
@@ -591,6 +605,7 @@ class Sampler {
     for (; !squares_.empty() && level < kCompactLevels; ++level) {
       refine(squares_, compact_children, level);
     }
+    release(compact_children);
     if (squares_.empty()) return;
     detail::HugeVector<DeepSquare> deep, deep_children;
     const double side = std::ldexp(cell_, -level);
