@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n== linearity, r = 1 (points/s should stay within 25%%; CPU time, best of 3 "
-              "below 4M)\n");
+              "at each size)\n");
   {
     std::vector<double> targets = {1e5, 1e6, 4e6};
     if (quick) targets = {1e5, 4e5};
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     for (double n : targets) {
       const double side = std::sqrt(n / 0.70);
       ConstantSizing field({side, side}, 1);
-      const Run run = best_of(field, 7, n < 2e6 ? 3 : 1);
+      const Run run = best_of(field, 7, 3);
       const double rate = run.points / run.seconds;
       if (first == 0) first = rate;
       std::printf("%8zu points: %.3f s CPU (%.3f s wall), %.0f points/s (%.2f of the first), "

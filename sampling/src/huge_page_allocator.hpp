@@ -22,7 +22,7 @@ inline void advise_huge_pages(void* p, std::size_t bytes) {
   constexpr std::uintptr_t page = std::uintptr_t(2) << 20;
   const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
   const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
-  if (bytes >= (std::size_t(16) << 20) && end > begin) {
+  if (end > begin) {
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
   }
 #endif
@@ -32,8 +32,9 @@ template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr std::size_t huge_page = std::size_t(2) << 20;
-  // Below this the array mostly fits the caches and rounding up to whole huge pages wastes.
-  static constexpr std::size_t threshold = std::size_t(16) << 20;
+  // From one huge page up: below it rounding up wastes, above it one fault per 2 MiB beats
+  // 512 faults of 4 KiB (a fault costs microseconds in a virtual machine).
+  static constexpr std::size_t threshold = huge_page;
 
   HugePageAllocator() = default;
   template <class U>

@@ -636,11 +636,11 @@ class Sampler {
   // Variable fields only: per cell, the sample's radius and the field's smallest radius; per
   // block of block_side^2 cells, its samples (a cell holds one, so a block at most that many).
   static constexpr int block_side = 8;
-  std::vector<double> radii_;
-  std::vector<double> cell_min_radius_;
+  detail::HugeVector<double> radii_;
+  detail::HugeVector<double> cell_min_radius_;
   int block_columns_ = 0;
   std::vector<std::uint8_t> block_count_;
-  std::vector<std::uint32_t> block_entries_;
+  detail::HugeVector<std::uint32_t> block_entries_;
   detail::HugeVector<CompactSquare> squares_;
   std::vector<std::size_t> candidates_;  // scratch of gather_candidates
   // Scratch of throw_darts.
