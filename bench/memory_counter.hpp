@@ -35,7 +35,9 @@ inline void* counted_allocate(std::size_t n) {
 
 inline void* counted_aligned_allocate(std::size_t n, std::align_val_t alignment) {
   const std::size_t a = static_cast<std::size_t>(alignment);
-  void* p = std::aligned_alloc(a, (n + a - 1) / a * a);
+  // glibc's aligned_alloc takes any size (C17 dropped the multiple-of-alignment rule), and
+  // counting a size rounded up to a 2 MiB alignment would count memory never allocated.
+  void* p = std::aligned_alloc(a, n);
   if (!p) throw std::bad_alloc();
   const std::size_t now = stipple::bench::current_bytes += malloc_usable_size(p);
   std::size_t peak = stipple::bench::peak_bytes.load();

@@ -44,9 +44,10 @@ struct HugePageAllocator {
     const std::size_t bytes = n * sizeof(T);
 #if defined(__linux__)
     if (bytes >= threshold) {
-      const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
-      void* p = ::operator new(rounded, std::align_val_t{huge_page});
-      madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves normal pages
+      // Aligned, so that the whole huge pages start at the array; the tail past the last
+      // whole one stays in small pages (no rounding up: nothing is wasted).
+      void* p = ::operator new(bytes, std::align_val_t{huge_page});
+      madvise(p, bytes / huge_page * huge_page, MADV_HUGEPAGE);  // advice: may be ignored
       return static_cast<T*>(p);
     }
 #endif

@@ -128,9 +128,6 @@ class Sampler {
 
   std::vector<Sample> run() {
     first_pass();
-    // The first pass's rounds are the largest (a round is a share of its list): the
-    // refinement's smaller ones start with smaller scratch, which keeps the peak down.
-    release_round_scratch();
     refine_passes();
     // Nor is any scratch needed for the output.
     release_round_scratch();
@@ -566,6 +563,8 @@ class Sampler {
     // lists are the sampler's largest arrays after the grid. The two lists keep their
     // capacity from level to level (they shrink), so a level faults in no fresh pages for
     // them (the kernel's zeroing of those pages was a tenth of the time at 4M points).
+    // The last level's round scratch would sit beside both lists, the peak of the sampler.
+    release_round_scratch();
     detail::HugeVector<std::uint8_t> survivors(squares.size());
     std::size_t count = 0;
     for (std::size_t k = 0; k < squares.size(); ++k) {
@@ -594,6 +593,9 @@ class Sampler {
     }
     release(survivors);
     squares.swap(children);
+    // The old list's buffer takes the next level's children, which are fewer than these
+    // squares once the lists shrink; while they still grow (level 0) it would only idle.
+    if (children.capacity() < squares.size()) release(children);
     const std::uint64_t darts =
         static_cast<std::uint64_t>(options_.darts_per_square * double(squares.size())) + 1;
     throw_darts(squares, darts, half, false);
