@@ -2,7 +2,7 @@
 // the paper's stippling field of camera.png, speed against MPS generation, linearity from
 // 100k to 4M points, peak bytes per point, and the pair-order / placement table with spectra.
 // Usage: bench_sift [density|camera|speed|table]... [--quick]   (no section: all of them)
-//        bench_sift digest DIR: hashes of the outputs of many configurations (all three paths,
+//        bench_sift digest DIR [FILTER]: hashes of the outputs of many configurations (all three paths,
 //        every order and placement), inputs cached in DIR so that a change of the sampler does
 //        not change them: run before and after a change of sift to show byte-identical output.
 
@@ -323,8 +323,11 @@ std::vector<Sample> cached_input(const std::string& dir, const std::string& name
   return in;
 }
 
+std::string digest_filter;  // bench_sift digest DIR FILTER: only the names containing FILTER
+
 void digest_one(const std::string& dir, const std::string& name, const SizingField& field,
                 std::uint64_t seed, const SiftOptions& options) {
+  if (name.find(digest_filter) == std::string::npos) return;
   const auto in = cached_input(dir, name, field, seed);
   SiftStats stats;
   const double t0 = cpu_seconds();
@@ -409,7 +412,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
     } else if (std::strcmp(argv[i], "digest") == 0 && i + 1 < argc) {
-      digest(argv[++i]);
+      const std::string dir = argv[++i];
+      if (i + 1 < argc) digest_filter = argv[++i];
+      digest(dir);
       return 0;
     } else {
       sections.push_back(argv[i]);

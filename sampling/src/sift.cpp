@@ -24,6 +24,7 @@
 #include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -820,10 +821,22 @@ class Sifter {
 // o itself is drawn in D_p ∪ D_q outside every disk of N: no other disk comes within r of it.
 
 // Pseudo-angle of (x, y) in [0, 4), monotone in the true angle.
+// Without branches on the quadrant (the angles are random: a branch mispredicts half the time),
+// and exactly the values of the quadrant formulas y / (x + y), 1 - x / (-x + y),
+// 2 - y / (-x - y), 3 + x / (x - y): the denominator is |x| + |y| in all four, and negating a
+// numerator or a quotient is exact.
 double diamond_angle(double x, double y) {
   if (x == 0 && y == 0) return 0;
-  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (-x + y);
-  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+  const bool upper = y >= 0, right = x >= 0;
+  const double d = std::abs(x) + std::abs(y);
+  // The numerator is y in the first and third quadrants, x in the others (selected with masks:
+  // the compiler branches on a selection of doubles).
+  const std::uint64_t pick_y = std::uint64_t(0) - std::uint64_t(upper == right);
+  const double num = std::bit_cast<double>((std::bit_cast<std::uint64_t>(y) & pick_y) |
+                                           (std::bit_cast<std::uint64_t>(x) & ~pick_y));
+  const double t = std::bit_cast<double>(std::bit_cast<std::uint64_t>(num / d) ^
+                                         (std::uint64_t(!right) << 63));
+  return double(2 * int(!upper) + int(upper != right)) + t;
 }
 
 class GridSifter {
@@ -846,7 +859,7 @@ class GridSifter {
     // ... and 8 r for the candidates shared by u's partners.
     const std::size_t shared_side = static_cast<std::size_t>(8.00002 * r * inv_cell_) + 3;
     near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
-    shared_.reserve(shared_side * shared_side);
+    shared_storage_.resize(shared_side * shared_side);
     partner_storage_.resize(2 * partner_side * partner_side);
   }
 
@@ -1350,7 +1363,8 @@ class GridSifter {
   // The occupied cells within 4 r of u (a little more), into shared_: every disk within 2 r
   // of u or of a partner of u (which is within 2 r of u).
   void gather_shared(const Slot& u) {
-    shared_.clear();
+    Disk* out = shared_storage_.data();
+    std::size_t n = 0;
     const double reach = 4 * r_ * (1 + 2e-6), reach2 = reach * reach, slack = 1e-6 * r_;
     const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
@@ -1360,12 +1374,14 @@ class GridSifter {
       const double w = std::sqrt(reach2 - dy * dy) + slack;
       const std::size_t cx0 = column_of(u.x - w), cx1 = column_of(u.x + w);
       const Slot* row = &grid_[cy * columns_];
+      // Branch-free: about a third of the cells are occupied, at random.
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const Slot& s = row[cx];
-        if (s.index == kNoIndex) continue;
-        shared_.push_back({s.x, s.y, static_cast<std::uint32_t>(cy * columns_ + cx), 0});
+        out[n] = {s.x, s.y, static_cast<std::uint32_t>(cy * columns_ + cx), 0};
+        n += s.index != kNoIndex;
       }
     }
+    shared_ = std::span<const Disk>(out, n);
   }
 
   // `shared`: take N from shared_ (gather_shared of sp) instead of scanning the grid.
@@ -1484,7 +1500,8 @@ class GridSifter {
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
   std::span<Disk> near_;  // N, in near_storage_
-  std::vector<Disk> shared_;  // gather_shared: absolute coordinates, index = cell
+  std::vector<Disk> shared_storage_;
+  std::span<const Disk> shared_;  // gather_shared: absolute coordinates, index = cell
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
