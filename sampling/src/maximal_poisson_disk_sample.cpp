@@ -252,6 +252,23 @@ class Sampler {
         }
       }
       return false;
+    } else if (r <= 3 * cell_) {
+      // As above, with the pair's smaller radius: an empty cell has radius 0 (and an
+      // infinite x), so it never conflicts, without a branch.
+      const int i0 = column_of(x - r), i1 = column_of(x + r);
+      const int j0 = row_of(y - r), j1 = row_of(y + r);
+      bool hit = false;
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t row = std::size_t(j) * columns_;
+        for (int i = i0; i <= i1; ++i) {
+          const Cell& c = cells_[row + i];
+          const double dx = c.x - x, dy = c.y - y;
+          const double m = std::min(r, radii_[row + i]);
+          hit |= dx * dx + dy * dy < m * m;
+        }
+        if (hit) return true;
+      }
+      return false;
     } else {
       return any_sample_near(x, y, r, [&](std::size_t k) {
         const Cell& c = cells_[k];
