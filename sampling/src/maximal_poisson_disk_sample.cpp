@@ -87,6 +87,7 @@ class Sampler {
  public:
   Sampler(const SizingField& field, const MpsOptions& options)
       : field_(field),
+        grid_(dynamic_cast<const GridSizing*>(&field)),
         options_(options),
         domain_(field.domain()),
         rmin_(field.global_range().min),
@@ -119,7 +120,7 @@ class Sampler {
       for (int j = 0; j < rows_; ++j) {
         for (int i = 0; i < columns_; ++i) {
           cell_min_radius_[std::size_t(j) * columns_ + i] =
-              field_.radius_range(clipped_box(i * cell_, j * cell_, cell_)).min;
+              range_of(clipped_box(i * cell_, j * cell_, cell_)).min;
         }
       }
     }
@@ -160,11 +161,15 @@ class Sampler {
       return radii_[cell];
     }
   }
+  // The field's range over a box; a GridSizing (every image field) by a direct, inline call.
+  RadiusRange range_of(const Box& box) const {
+    return grid_ ? grid_->radius_range(box) : field_.radius_range(box);
+  }
   double radius_at(double x, double y) const {
     if constexpr (kConstant) {
       return rmin_;
     } else {
-      return field_.radius(x, y);
+      return grid_ ? grid_->radius(x, y) : field_.radius(x, y);
     }
   }
   // Cell index of a coordinate, clamped to the grid.
@@ -588,7 +593,7 @@ class Sampler {
       const Square& q = squares[k];
       const auto [x, y] = origin(q, side);
       double rmin_here = rmin_;
-      if constexpr (!kConstant) rmin_here = field_.radius_range(clipped_box(x, y, side)).min;
+      if constexpr (!kConstant) rmin_here = range_of(clipped_box(x, y, side)).min;
       gather_candidates(x, y, side, rmin_here);
       unsigned mask = 0;
       for (int c = 0; c < 4; ++c) {
@@ -643,6 +648,7 @@ class Sampler {
   }
 
   const SizingField& field_;
+  const GridSizing* grid_;  // the field, when it is one
   const MpsOptions& options_;
   Domain domain_;
   double rmin_, rmax_;

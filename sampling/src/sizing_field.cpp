@@ -71,44 +71,12 @@ GridSizing::GridSizing(int columns, int rows, double cell_width, double cell_hei
   }
 }
 
-int GridSizing::column_of(double x) const {
-  const double c = std::floor(x / cell_width_);
-  if (!(c >= 0)) return 0;
-  return c >= columns_ ? columns_ - 1 : static_cast<int>(c);
-}
-
-int GridSizing::row_of(double y) const {
-  const double c = std::floor(y / cell_height_);
-  if (!(c >= 0)) return 0;
-  return c >= rows_ ? rows_ - 1 : static_cast<int>(c);
-}
-
-double GridSizing::radius(double x, double y) const {
-  return min_levels_[0][std::size_t(row_of(y)) * columns_ + column_of(x)];
-}
-
 RadiusRange GridSizing::global_range() const {
   return {min_levels_.back()[0], max_levels_.back()[0]};
 }
 
-RadiusRange GridSizing::radius_range(const Box& box) const {
-  // Cells are half-open on the right and bottom, so a box edge exactly on a cell border
-  // touches the cell to its right/bottom: floor() of both ends gives exactly the cells met.
-  const int i0 = column_of(box.x0), i1 = column_of(box.x1);
-  const int j0 = row_of(box.y0), j1 = row_of(box.y1);
+RadiusRange GridSizing::large_range(int i0, int i1, int j0, int j1) const {
   RadiusRange out{std::numeric_limits<double>::infinity(), 0};
-  if ((i1 - i0 + 1) * (j1 - j0 + 1) <= 16) {
-    // A small box (the samplers ask about squares of a cell or less): its cells directly.
-    const auto& base = min_levels_[0];
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const double r = base[std::size_t(j) * columns_ + i];
-        out.min = std::min(out.min, r);
-        out.max = std::max(out.max, r);
-      }
-    }
-    return out;
-  }
   // Start at the finest level whose nodes meet the box in at most 2 x 2 of them.
   int level = 0;
   while ((i1 >> level) - (i0 >> level) > 1 || (j1 >> level) - (j0 >> level) > 1) ++level;

@@ -1,7 +1,10 @@
 #pragma once
 // The sizing field r(x): the disk radius wanted at each point of the domain.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "stipple/sampling/types.hpp"
@@ -59,8 +62,28 @@ class GridSizing final : public SizingField {
              std::vector<float> radii);
 
   Domain domain() const override { return {columns_ * cell_width_, rows_ * cell_height_}; }
-  double radius(double x, double y) const override;
-  RadiusRange radius_range(const Box& box) const override;
+  // Inline (the class is final): the samplers call these per dart and per square.
+  double radius(double x, double y) const override {
+    return min_levels_[0][std::size_t(row_of(y)) * columns_ + column_of(x)];
+  }
+  RadiusRange radius_range(const Box& box) const override {
+    // Cells are half-open on the right and bottom, so a box edge exactly on a cell border
+    // touches the cell to its right/bottom: floor() of both ends gives exactly the cells met.
+    const int i0 = column_of(box.x0), i1 = column_of(box.x1);
+    const int j0 = row_of(box.y0), j1 = row_of(box.y1);
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16) return large_range(i0, i1, j0, j1);
+    // A small box (the samplers ask about squares of a cell or less): its cells directly.
+    RadiusRange out{std::numeric_limits<double>::infinity(), 0};
+    const auto& base = min_levels_[0];
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const double r = base[std::size_t(j) * columns_ + i];
+        out.min = std::min(out.min, r);
+        out.max = std::max(out.max, r);
+      }
+    }
+    return out;
+  }
   RadiusRange global_range() const override;
   double inverse_square_integral() const override { return inverse_square_integral_; }
 
@@ -74,10 +97,19 @@ class GridSizing final : public SizingField {
   struct Level {
     int columns, rows;
   };
+  RadiusRange large_range(int i0, int i1, int j0, int j1) const;
   void range_recursive(int level, int i, int j, int i0, int i1, int j0, int j1,
                        RadiusRange& out) const;
-  int column_of(double x) const;
-  int row_of(double y) const;
+  int column_of(double x) const {
+    const double c = std::floor(x / cell_width_);
+    if (!(c >= 0)) return 0;
+    return c >= columns_ ? columns_ - 1 : static_cast<int>(c);
+  }
+  int row_of(double y) const {
+    const double c = std::floor(y / cell_height_);
+    if (!(c >= 0)) return 0;
+    return c >= rows_ ? rows_ - 1 : static_cast<int>(c);
+  }
 
   int columns_, rows_;
   double cell_width_, cell_height_;
