@@ -1127,11 +1127,12 @@ class GridSifter {
     }
     const double outer = r2_ * (1 + kInsideTolerance);
     const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;  // q = -p
-    if (px * px + py * py > outer && qx * qx + qy * qy > outer) return false;
+    // One branch per test (`&`, not `&&`): the outcomes are random.
+    if ((px * px + py * py > outer) & (qx * qx + qy * qy > outer)) return false;
     const double inner = r2_ * (1 - kInsideTolerance);
     for (const Disk& k : near_) {
       const double dx = x - k.x, dy = y - k.y;
-      if (dx * dx + dy * dy < inner && k.index != skip_a && k.index != skip_b) return false;
+      if ((dx * dx + dy * dy < inner) & (k.index != skip_a) & (k.index != skip_b)) return false;
     }
     return true;
   }
@@ -2214,24 +2215,27 @@ class VarSifter {
     reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
     // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
     // more than r_i (1 + margin) from any o in D_p ∪ D_q.
-    near_.clear();
     const double reach = 0.5 * std::sqrt((sp.x - sq.x) * (sp.x - sq.x) +
                                          (sp.y - sq.y) * (sp.y - sq.y)) +
                          std::max(sp.r, sq.r);
+    // Without branches on the (random) outcome: every entry is written, the count advances
+    // only for the taken ones.
+    std::size_t n = 0;
     auto take = [&](const Entry& e) {
-      if (e.index == p || e.index == q) return;
+      if (n == near_storage_.size()) near_storage_.resize(2 * n + 64);
       const double x = e.x - origin_.x, y = e.y - origin_.y;
       const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
       const double rp = (e.r + sp.r) * (1 + 1e-6), rq = (e.r + sq.r) * (1 + 1e-6);
-      if (px * px + py * py < rp * rp || qx * qx + qy * qy < rq * rq) {
-        near_.push_back({x, y, e.r, e.r * e.r, e.index, 0});
-      }
+      near_storage_[n] = {x, y, e.r, e.r * e.r, e.index, 0};
+      n += ((px * px + py * py < rp * rp) | (qx * qx + qy * qy < rq * rq)) & (e.index != p) &
+           (e.index != q);
     };
     if (candidates) {
       for (const Entry& e : *candidates) take(e);
     } else {
       scan(origin_.x, origin_.y, reach, take);
     }
+    near_ = std::span<Disk>(near_storage_.data(), n);
     corners_.clear();
     box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
     box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
@@ -2307,7 +2311,8 @@ class VarSifter {
   Disk dp_{}, dq_{};
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   double r_max_ = 0, reach2_ = 0, reach_limit_ = 0;
-  std::vector<Disk> near_;
+  std::vector<Disk> near_storage_;
+  std::span<Disk> near_;  // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
