@@ -28,6 +28,7 @@ endif()
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
 
 add_subdirectory(sampling)
 foreach(dir imageio sizing renderer styles)

@@ -1,5 +1,6 @@
 // Figures of the maximal Poisson-disk sampler: interior density, speed against a Bridson
 // sampler, peak bytes per point, and points per second from 100k to 4M points.
+// The figures are for one thread; a last section shows the parallel wall time.
 // Usage: bench_mps [--quick]
 
 #include <algorithm>
@@ -8,7 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
 
 #include "memory_counter.hpp"
 #include "stipple/sampling/checks.hpp"
@@ -113,6 +118,8 @@ Run best_of(const SizingField& field, std::uint64_t seed, int runs) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  auto one_thread = std::make_unique<tbb::global_control>(
+      tbb::global_control::max_allowed_parallelism, 1);
 
   std::printf("== interior density, r = 1 (paper MPS: 0.70; RSA saturation 0.697)\n");
   {
@@ -185,6 +192,18 @@ int main(int argc, char** argv) {
     const Run run = run_mps(field, 3);
     std::printf("%zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak bytes/point\n",
                 run.points, run.seconds, run.wall, run.points / run.seconds, run.bytes_per_point);
+  }
+  std::printf("\n== threads: r = 1, wall time (the same points whatever the thread count)\n");
+  {
+    const double n = quick ? 4e5 : 4e6;
+    const double side = std::sqrt(n / 0.70);
+    ConstantSizing field({side, side}, 1);
+    const Run one = run_mps(field, 7);
+    one_thread.reset();
+    const int threads = tbb::info::default_concurrency();
+    const Run all = run_mps(field, 7);
+    std::printf("%zu points: 1 thread %.3f s, %d threads %.3f s wall (%.2fx)\n", one.points,
+                one.wall, threads, all.wall, one.wall / all.wall);
   }
   return 0;
 }

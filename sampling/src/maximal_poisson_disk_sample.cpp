@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include "huge_page_allocator.hpp"
 #include "stipple/sampling/random.hpp"
 
@@ -145,6 +147,25 @@ class Sampler {
   }
 
  private:
+  // Work is split into chunks of kChunk items, fixed by the item count alone (never by the
+  // thread count), and small loops stay on the calling thread.
+  static constexpr std::size_t kChunk = 8192;
+  static std::size_t chunk_count(std::size_t n) { return n < 2 * kChunk ? 1 : (n + kChunk - 1) / kChunk; }
+
+  /// The sum of f(begin, end) over the chunks of [0, n), computed in parallel.
+  template <class F>
+  static std::size_t parallel_sum(std::size_t n, F&& f) {
+    const std::size_t chunks = chunk_count(n);
+    if (chunks == 1) return f(std::size_t(0), n);
+    std::vector<std::size_t> sums(chunks);
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+      sums[c] = f(c * kChunk, std::min(n, (c + 1) * kChunk));
+    });
+    std::size_t total = 0;
+    for (std::size_t v : sums) total += v;
+    return total;
+  }
+
   void release_round_scratch() {
     release(keys_);
     release(scratch_keys_);
@@ -152,6 +173,7 @@ class Sampler {
     release(group_);
     release(group_keys_);
     release(settled_);
+    release(chunk_candidates_);
   }
 
   double radius_of(std::size_t cell) const {
@@ -293,24 +315,25 @@ class Sampler {
   /// the square [x0, x0 + side]^2 (children clipped to the domain), given a lower bound
   /// `rmin_here` of r over the square. The square's center clamped to the domain is a point
   /// of every non-empty clipped child, so such a sample lies within min(r_s, rmin_here) of it.
-  void gather_candidates(double x0, double y0, double side, double rmin_here) {
-    candidates_.clear();
+  void gather_candidates(double x0, double y0, double side, double rmin_here,
+                         std::vector<std::size_t>& candidates) const {
+    candidates.clear();
     const double cx = std::min(x0 + side / 2, domain_.width);
     const double cy = std::min(y0 + side / 2, domain_.height);
     any_sample_near(cx, cy, rmin_here, [&](std::size_t k) {
       const Cell& c = cells_[k];
       const double dx = c.x - cx, dy = c.y - cy;
       const double m = std::min(radius_of(k), rmin_here);
-      if (dx * dx + dy * dy < m * m) candidates_.push_back(k);
+      if (dx * dx + dy * dy < m * m) candidates.push_back(k);
       return false;
     });
   }
 
-  /// True when one of candidates_ makes the box [x0, x1] x [y0, y1] unacceptable (see
+  /// True when one of `candidates` makes the box [x0, x1] x [y0, y1] unacceptable (see
   /// gather_candidates); rmin_here is a lower bound of r over the box.
-  bool blocked_by_candidate(double x0, double y0, double x1, double y1,
-                            double rmin_here) const {
-    for (std::size_t k : candidates_) {
+  bool blocked_by_candidate(double x0, double y0, double x1, double y1, double rmin_here,
+                            const std::vector<std::size_t>& candidates) const {
+    for (std::size_t k : candidates) {
       const Cell& c = cells_[k];
       // The farthest point of the box from the sample is a corner.
       const double dx = std::max(std::abs(c.x - x0), std::abs(c.x - x1));
@@ -417,22 +440,39 @@ class Sampler {
       for (std::size_t t = 0; t < n; ++t) keys_[t] = (rng_.below(live) << 32) | t;
       const std::uint64_t round_seed = rng_.next();
       sort_by_high_half(keys_, scratch_keys_, live);
-      // (2) Candidates, in the list's order.
+      // (2) Candidates, in the list's order. The test reads the grid and writes nothing, so
+      // chunks of darts go to the threads and their candidates are joined in chunk order:
+      // the same list whatever the thread count.
       candidates_of_round_.clear();
-      constexpr std::size_t ahead = 8;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (k + ahead < n) prefetch_cell(cell_of(list[keys_[k + ahead] >> 32]));
-        const Entry& entry = list[keys_[k] >> 32];
-        if (dead(entry)) continue;
-        const std::uint32_t t = static_cast<std::uint32_t>(keys_[k]);
-        const double u = unit_hash(round_seed + 2 * std::uint64_t(t));
-        const double v = unit_hash(round_seed + 2 * std::uint64_t(t) + 1);
-        const auto [x0, y0] = origin(entry, side);
-        const double x = x0 + u * (std::min(x0 + side, domain_.width) - x0);
-        const double y = y0 + v * (std::min(y0 + side, domain_.height) - y0);
-        const double r = radius_at(x, y);
-        if (conflicts(x, y, r)) continue;
-        candidates_of_round_.push_back({cell_of(entry), t, x, y, r});
+      const auto collect = [&](std::size_t begin, std::size_t end, auto& out) {
+        constexpr std::size_t ahead = 8;
+        for (std::size_t k = begin; k < end; ++k) {
+          if (k + ahead < end) prefetch_cell(cell_of(list[keys_[k + ahead] >> 32]));
+          const Entry& entry = list[keys_[k] >> 32];
+          if (dead(entry)) continue;
+          const std::uint32_t t = static_cast<std::uint32_t>(keys_[k]);
+          const double u = unit_hash(round_seed + 2 * std::uint64_t(t));
+          const double v = unit_hash(round_seed + 2 * std::uint64_t(t) + 1);
+          const auto [x0, y0] = origin(entry, side);
+          const double x = x0 + u * (std::min(x0 + side, domain_.width) - x0);
+          const double y = y0 + v * (std::min(y0 + side, domain_.height) - y0);
+          const double r = radius_at(x, y);
+          if (conflicts(x, y, r)) continue;
+          out.push_back({cell_of(entry), t, x, y, r});
+        }
+      };
+      const std::size_t chunks = chunk_count(n);
+      if (chunks == 1) {
+        collect(0, n, candidates_of_round_);
+      } else {
+        chunk_candidates_.resize(chunks);
+        tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+          chunk_candidates_[c].clear();
+          collect(c * kChunk, std::min(n, (c + 1) * kChunk), chunk_candidates_[c]);
+        });
+        for (const auto& part : chunk_candidates_) {
+          candidates_of_round_.insert(candidates_of_round_.end(), part.begin(), part.end());
+        }
       }
       // (3) and (4).
       const std::size_t clustered = mark_clustered();
@@ -588,24 +628,30 @@ class Sampler {
     // The last level's round scratch would sit beside both lists, the peak of the sampler.
     release_round_scratch();
     detail::HugeVector<std::uint8_t> survivors(squares.size());
-    std::size_t count = 0;
-    for (std::size_t k = 0; k < squares.size(); ++k) {
-      const Square& q = squares[k];
-      const auto [x, y] = origin(q, side);
-      double rmin_here = rmin_;
-      if constexpr (!kConstant) rmin_here = range_of(clipped_box(x, y, side)).min;
-      gather_candidates(x, y, side, rmin_here);
-      unsigned mask = 0;
-      for (int c = 0; c < 4; ++c) {
-        const auto [x0, y0] = origin(child(q, c, half), half);
-        if (x0 >= domain_.width || y0 >= domain_.height) continue;
-        const double x1 = std::min(x0 + half, domain_.width);
-        const double y1 = std::min(y0 + half, domain_.height);
-        if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here)) mask |= 1u << c;
+    // Each square's mask depends on the grid alone (read, not written, here): chunks of
+    // squares go to the threads, and the masks are the same whatever the thread count.
+    const std::size_t count = parallel_sum(squares.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<std::size_t> candidates;
+      std::size_t n = 0;
+      for (std::size_t k = begin; k < end; ++k) {
+        const Square& q = squares[k];
+        const auto [x, y] = origin(q, side);
+        double rmin_here = rmin_;
+        if constexpr (!kConstant) rmin_here = range_of(clipped_box(x, y, side)).min;
+        gather_candidates(x, y, side, rmin_here, candidates);
+        unsigned mask = 0;
+        for (int c = 0; c < 4; ++c) {
+          const auto [x0, y0] = origin(child(q, c, half), half);
+          if (x0 >= domain_.width || y0 >= domain_.height) continue;
+          const double x1 = std::min(x0 + half, domain_.width);
+          const double y1 = std::min(y0 + half, domain_.height);
+          if (!blocked_by_candidate(x0, y0, x1, y1, rmin_here, candidates)) mask |= 1u << c;
+        }
+        survivors[k] = std::uint8_t(mask);
+        n += (0x4332322132212110ull >> (4 * mask)) & 0xF;  // popcount of 4 bits, inline
       }
-      survivors[k] = std::uint8_t(mask);
-      count += (0x4332322132212110ull >> (4 * mask)) & 0xF;  // popcount of 4 bits, inline
-    }
+      return n;
+    });
     children.clear();
     children.reserve(count);
     for (std::size_t k = 0; k < squares.size(); ++k) {
@@ -667,10 +713,10 @@ class Sampler {
   std::vector<std::uint8_t> block_count_;
   detail::HugeVector<std::uint32_t> block_entries_;
   detail::HugeVector<CompactSquare> squares_;
-  std::vector<std::size_t> candidates_;  // scratch of gather_candidates
   // Scratch of throw_darts.
   detail::HugeVector<std::uint64_t> keys_, scratch_keys_;
   detail::HugeVector<Candidate> candidates_of_round_;
+  std::vector<std::vector<Candidate>> chunk_candidates_;  // per chunk of a parallel round
   std::vector<std::size_t> settled_;
   std::vector<std::size_t> window_starts_;
   detail::HugeVector<std::uint32_t> group_;

@@ -3,8 +3,10 @@
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "sampling_fixtures.hpp"
@@ -100,6 +102,40 @@ TEST_P(MpsProperty, SpatialSettlingEqualsTheSequentialProcess) {
 
 INSTANTIATE_TEST_SUITE_P(Fields, MpsProperty, ::testing::ValuesIn(all_cases()),
                          [](const auto& param_info) { return param_info.param.name; });
+
+// The sampler's parallel loops split their work by item counts alone and join the results in
+// order: the same bytes whatever the thread count. The fields are large enough for several
+// chunks per round (a chunk is 8192 darts or squares), constant and variable.
+TEST(Mps, SameOutputWhateverTheThreadCount) {
+  std::vector<float> radii(400 * 300);
+  for (int y = 0; y < 300; ++y) {
+    for (int x = 0; x < 400; ++x) {
+      radii[std::size_t(y) * 400 + x] = float(1 + 4 * std::pow(std::sin(x / 31.0) * std::cos(y / 17.0), 2));
+    }
+  }
+  const GridSizing photo(400, 300, 1, 1, radii);
+  const ConstantSizing plain({420, 310}, 1);
+  for (const SizingField* field : {static_cast<const SizingField*>(&plain),
+                                   static_cast<const SizingField*>(&photo)}) {
+    for (int seed = 1; seed <= 3; ++seed) {
+      MpsOptions options;
+      options.seed = seed;
+      std::vector<Sample> one;
+      {
+        tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+        one = maximal_poisson_disk_sample(*field, options);
+      }
+      ASSERT_GT(one.size(), 20000u);
+      for (std::size_t n : {2, 3, 4}) {
+        tbb::global_control threads(tbb::global_control::max_allowed_parallelism, n);
+        const auto many = maximal_poisson_disk_sample(*field, options);
+        ASSERT_EQ(many.size(), one.size()) << n << " threads, seed " << seed;
+        EXPECT_EQ(std::memcmp(many.data(), one.data(), one.size() * sizeof(Sample)), 0)
+            << n << " threads, seed " << seed;
+      }
+    }
+  }
+}
 
 TEST(Mps, DartsPerSquareChangesSpeedNotValidity) {
   ConstantSizing field({15, 15}, 1);
