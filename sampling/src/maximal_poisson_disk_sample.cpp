@@ -119,12 +119,15 @@ class Sampler {
       block_entries_.resize(blocks * block_side * block_side);
       // The smallest radius over each cell, for the "nothing can be added here" test.
       cell_min_radius_.resize(cells_.size());
-      for (int j = 0; j < rows_; ++j) {
-        for (int i = 0; i < columns_; ++i) {
-          cell_min_radius_[std::size_t(j) * columns_ + i] =
-              range_of(clipped_box(i * cell_, j * cell_, cell_)).min;
+      parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t j = begin; j < end; ++j) {
+          for (int i = 0; i < columns_; ++i) {
+            cell_min_radius_[j * columns_ + i] =
+                range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+          }
         }
-      }
+        return std::size_t(0);
+      }, 16);
     }
     expected_ = std::max(1.0, estimate_sample_count(field));
   }
@@ -149,17 +152,19 @@ class Sampler {
  private:
   // Work is split into chunks of kChunk items, fixed by the item count alone (never by the
   // thread count), and small loops stay on the calling thread.
-  static constexpr std::size_t kChunk = 8192;
-  static std::size_t chunk_count(std::size_t n) { return n < 2 * kChunk ? 1 : (n + kChunk - 1) / kChunk; }
+  static constexpr std::size_t kChunk = 2048;
+  static std::size_t chunk_count(std::size_t n, std::size_t chunk = kChunk) {
+    return n < 2 * chunk ? 1 : (n + chunk - 1) / chunk;
+  }
 
   /// The sum of f(begin, end) over the chunks of [0, n), computed in parallel.
   template <class F>
-  static std::size_t parallel_sum(std::size_t n, F&& f) {
-    const std::size_t chunks = chunk_count(n);
+  static std::size_t parallel_sum(std::size_t n, F&& f, std::size_t chunk = kChunk) {
+    const std::size_t chunks = chunk_count(n, chunk);
     if (chunks == 1) return f(std::size_t(0), n);
     std::vector<std::size_t> sums(chunks);
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      sums[c] = f(c * kChunk, std::min(n, (c + 1) * kChunk));
+      sums[c] = f(c * chunk, std::min(n, (c + 1) * chunk));
     });
     std::size_t total = 0;
     for (std::size_t v : sums) total += v;

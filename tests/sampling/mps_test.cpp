@@ -105,16 +105,17 @@ INSTANTIATE_TEST_SUITE_P(Fields, MpsProperty, ::testing::ValuesIn(all_cases()),
 
 // The sampler's parallel loops split their work by item counts alone and join the results in
 // order: the same bytes whatever the thread count. The fields are large enough for several
-// chunks per round (a chunk is 8192 darts or squares), constant and variable.
+// chunks per round (a chunk is 2048 darts or squares), constant and variable.
 TEST(Mps, SameOutputWhateverTheThreadCount) {
-  std::vector<float> radii(400 * 300);
-  for (int y = 0; y < 300; ++y) {
-    for (int x = 0; x < 400; ++x) {
-      radii[std::size_t(y) * 400 + x] = float(1 + 4 * std::pow(std::sin(x / 31.0) * std::cos(y / 17.0), 2));
+  std::vector<float> radii(240 * 180);
+  for (int y = 0; y < 180; ++y) {
+    for (int x = 0; x < 240; ++x) {
+      const double wave = std::sin(x / 31.0) * std::cos(y / 17.0);
+      radii[std::size_t(y) * 240 + x] = float(1 + 4 * wave * wave);
     }
   }
-  const GridSizing photo(400, 300, 1, 1, radii);
-  const ConstantSizing plain({420, 310}, 1);
+  const GridSizing photo(240, 180, 1, 1, radii);
+  const ConstantSizing plain({250, 180}, 1);
   for (const SizingField* field : {static_cast<const SizingField*>(&plain),
                                    static_cast<const SizingField*>(&photo)}) {
     for (int seed = 1; seed <= 3; ++seed) {
@@ -125,7 +126,7 @@ TEST(Mps, SameOutputWhateverTheThreadCount) {
         tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
         one = maximal_poisson_disk_sample(*field, options);
       }
-      ASSERT_GT(one.size(), 20000u);
+      ASSERT_GT(one.size(), 5000u);
       for (std::size_t n : {2, 3, 4}) {
         tbb::global_control threads(tbb::global_control::max_allowed_parallelism, n);
         const auto many = maximal_poisson_disk_sample(*field, options);
