@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "atomic_output.hpp"
+#include <tbb/global_control.h>
+
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
@@ -140,7 +142,9 @@ int run_render(RenderArgs& args) {
     }
   };
   const std::size_t threads = std::min<std::size_t>(
-      args.outputs.size(), std::max(1u, std::thread::hardware_concurrency()));
+      args.outputs.size(),
+      std::max<std::size_t>(1, tbb::global_control::active_value(
+                                   tbb::global_control::max_allowed_parallelism)));
   {
     std::vector<std::jthread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);

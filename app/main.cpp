@@ -6,6 +6,9 @@
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <optional>
+
+#include <tbb/global_control.h>
 
 #include "command.hpp"
 #include "stipple/sampling/types.hpp"
@@ -16,6 +19,12 @@ int main(int argc, char** argv) {
                "stipple"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "stipple 0.1.0");
+  // Before or after the command's name. The output does not depend on it.
+  app.fallthrough();
+  unsigned threads = 0;
+  app.add_option("--threads", threads,
+                 "Threads to use (default: one per core); the output is the same for any count")
+      ->check(CLI::Range(1u, 4096u));
 
   auto& commands = command_registry();
   std::sort(commands.begin(), commands.end(),
@@ -39,6 +48,8 @@ int main(int argc, char** argv) {
     return exit_usage;
   }
 
+  std::optional<tbb::global_control> thread_limit;
+  if (threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
   try {
     for (auto& [sub, run] : runs) {
       if (sub->parsed()) return run();

@@ -237,13 +237,20 @@ TEST_F(Render, SixteenBitAndGrayInputsGiveTheSameTone) {
   }
 }
 
-TEST_F(Render, SameInputsGiveByteIdenticalOutputs) {
-  for (const char* run : {"1", "2"}) {
+TEST_F(Render, SameInputsGiveByteIdenticalOutputsWhateverTheThreadCount) {
+  // Run 1 on one thread, run 2 on all cores, run 4 on three threads (more than this
+  // machine's two cores): the sampler's parallel rounds and the writers must agree.
+  for (const auto& [run, threads] : {std::pair{"1", " --threads 1"}, std::pair{"2", ""},
+                                      std::pair{"4", " --threads 3"}}) {
     const std::string s = run;
     const auto r = run_stipple("render " + q(shared_image("coffee.png")) + " -o " +
                                q(dir / (s + ".png")) + " -o " + q(dir / (s + ".svg")) + " -o " +
-                               q(dir / (s + ".pdf")) + " --seed 7 --dpi 100 -q");
+                               q(dir / (s + ".pdf")) + " --seed 7 --dpi 100 -q" + threads);
     ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const char* ext : {".png", ".svg", ".pdf"}) {
+    EXPECT_EQ(read_file(dir / (std::string("1") + ext)), read_file(dir / (std::string("4") + ext)))
+        << ext;
   }
   for (const char* ext : {".png", ".svg", ".pdf"}) {
     EXPECT_EQ(read_file(dir / (std::string("1") + ext)), read_file(dir / (std::string("2") + ext)))
