@@ -2,9 +2,10 @@
 // the paper's stippling field of camera.png, speed against MPS generation, linearity from
 // 100k to 4M points, peak bytes per point, and the pair-order / placement table with spectra.
 // Usage: bench_sift [density|camera|speed|table]... [--quick]   (no section: all of them)
-//        bench_sift digest DIR [FILTER]: hashes of the outputs of many configurations (all three paths,
-//        every order and placement), inputs cached in DIR so that a change of the sampler does
-//        not change them: run before and after a change of sift to show byte-identical output.
+//        bench_sift digest DIR [FILTER]: hashes of the outputs of many configurations (all three
+//        paths, every order and placement; FILTER: part of "name/oORDERpPLACEMENT"), inputs
+//        cached in DIR so that a change of the sampler does not change them: run before and
+//        after a change of sift to show byte-identical output.
 
 #include <algorithm>
 #include <chrono>
@@ -327,7 +328,9 @@ std::string digest_filter;  // bench_sift digest DIR FILTER: only the names cont
 
 void digest_one(const std::string& dir, const std::string& name, const SizingField& field,
                 std::uint64_t seed, const SiftOptions& options) {
-  if (name.find(digest_filter) == std::string::npos) return;
+  const std::string label = name + "/o" + std::to_string(int(options.order)) + "p" +
+                            std::to_string(int(options.placement));
+  if (label.find(digest_filter) == std::string::npos) return;
   const auto in = cached_input(dir, name, field, seed);
   SiftStats stats;
   const double t0 = cpu_seconds();

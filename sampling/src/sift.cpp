@@ -2060,12 +2060,37 @@ class VarSifter {
     const std::size_t n = near_.size();
     const double len = std::sqrt(dp_.x * dp_.x + dp_.y * dp_.y);
     const double ux = len > 0 ? dp_.x / len : 1, uy = len > 0 ? dp_.y / len : 0;
-    for (Disk& k : near_) {
-      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
-    }
-    std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
+    auto before = [](const Disk& a, const Disk& b) {
       return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
-    });
+    };
+    // The angular neighbours across the axis at both ends, found before sorting (in the sorted
+    // order they are near_[n - 1], near_[0] and the pair around angle 2): the ring pairs tried
+    // first below, where most rejections happen. Trying them here, with the same orientation,
+    // spares the sorts for the pairs they reject, and gives the same corners.
+    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      Disk& k = near_[i];
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+      if (before(k, near_[first])) first = i;
+      if (before(near_[last], k)) last = i;
+      if (k.angle < 2 && (below_pi == n || before(near_[below_pi], k))) below_pi = i;
+      if (k.angle >= 2 && (above_pi == n || before(k, near_[above_pi]))) above_pi = i;
+    }
+    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
+    if (n >= 2) {
+      // The ring pair (n - 1, 0); with two disks the ring holds (0, 1) only.
+      const Disk& a = near_[n == 2 ? first : last];
+      const Disk& b = near_[n == 2 ? last : first];
+      done[0][0] = a.index;
+      done[0][1] = b.index;
+      if (!add_crossings(a, b)) return false;
+    }
+    if (below_pi != n && above_pi != n && n >= 3) {
+      done[1][0] = near_[below_pi].index;
+      done[1][1] = near_[above_pi].index;
+      if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
+    }
+    std::sort(near_.begin(), near_.end(), before);
     ring_.clear();
     if (n >= 2) {
       for (std::size_t i = 0; i < n; ++i) {
@@ -2078,7 +2103,13 @@ class VarSifter {
       }
       std::sort(ring_.begin(), ring_.end());
       for (const auto& [axis, i] : ring_) {
-        if (!add_crossings(near_[i], near_[i + 1 == n ? 0 : i + 1])) return false;
+        const Disk& a = near_[i];
+        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
+        if ((a.index == done[0][0] && b.index == done[0][1]) ||
+            (a.index == done[1][0] && b.index == done[1][1])) {
+          continue;
+        }
+        if (!add_crossings(a, b)) return false;
       }
     }
     if (!add_crossings(dp_, dq_)) return false;
