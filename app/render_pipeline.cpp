@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <numbers>
 
 #include "command.hpp"
@@ -188,6 +189,18 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
                   estimate, s.max_points);
     throw CommandError(exit_usage, message);
   }
+  // The edges need only the photo: they are traced on a thread of their own meanwhile.
+  std::future<std::vector<sizing::Polyline>> edges;
+  if (s.edges) {
+    sizing::EdgeOptions edge_options = s.edge_options;
+    // The fraction of the diagonal is the same in the working image as in the photo.
+    if (s.edge_min_length_scale)
+      edge_options.min_length =
+          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
+    edges = std::async(std::launch::async,
+                       [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
+  }
+
   progress.stage("sampling");
   MpsOptions mps;
   mps.seed = s.seed;
@@ -209,16 +222,10 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
   drawing.width = gray.width;
   drawing.height = gray.height;
   drawing.stroke_width = s.stroke_scale * rmin;
-  if (s.edges) {
+  if (edges.valid()) {
     progress.stage("edges");
-    sizing::EdgeOptions edge_options = s.edge_options;
-    // The fraction of the diagonal is the same in the working image as in the photo.
-    if (s.edge_min_length_scale)
-      edge_options.min_length =
-          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
     try {
-      for (auto& stroke : sizing::detect_edges(gray, edge_options))
-        drawing.strokes.push_back(std::move(stroke));
+      for (auto& stroke : edges.get()) drawing.strokes.push_back(std::move(stroke));
     } catch (const InvalidArgument& e) {
       throw CommandError(exit_usage, e.what());
     }
