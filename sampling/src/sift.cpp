@@ -874,6 +874,7 @@ class GridSifter {
       if (s.index != kNoIndex) return false;
       s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i), 1, 0};
     }
+    alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
     return true;
   }
@@ -900,6 +901,7 @@ class GridSifter {
     }
     if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
     std::vector<Sample> out;
+    out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       if (alive_[i]) out.push_back(samples_[i]);
     }
@@ -1532,6 +1534,8 @@ class VarSifter {
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
       : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
+    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+    samples_.reserve(input.size() + input.size() / 2 + 1);
     samples_.assign(input.begin(), input.end());
   }
 
@@ -1578,6 +1582,7 @@ class VarSifter {
         field_min_[cy * columns_ + cx] = range.min;
       }
     }
+    alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
     for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
     return true;
@@ -1598,6 +1603,7 @@ class VarSifter {
     stats.hidden_dropped = dropped_;
     if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
     std::vector<Sample> out;
+    out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       if (alive_[i]) out.push_back(samples_[i]);
     }
@@ -2361,8 +2367,11 @@ std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& fie
   if (global.min == global.max &&
       std::all_of(samples.begin(), samples.end(),
                   [&](const Sample& s) { return s.r == global.max; })) {
-    GridSifter grid(std::vector<Sample>(samples.begin(), samples.end()), global.max,
-                    field.domain(), options);
+    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+    std::vector<Sample> copy;
+    copy.reserve(samples.size() + samples.size() / 2 + 1);
+    copy.assign(samples.begin(), samples.end());
+    GridSifter grid(std::move(copy), global.max, field.domain(), options);
     if (grid.build()) {
       std::vector<Sample> out = grid.run(out_stats);
       out_stats.method = SiftMethod::grid;
