@@ -119,15 +119,19 @@ class Sampler {
       block_entries_.resize(blocks * block_side * block_side);
       // The smallest radius over each cell, for the "nothing can be added here" test.
       cell_min_radius_.resize(cells_.size());
-      parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t j = begin; j < end; ++j) {
-          for (int i = 0; i < columns_; ++i) {
-            cell_min_radius_[j * columns_ + i] =
-                range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+      if (grid_) {
+        grid_cell_min_radii();
+      } else {
+        parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
+          for (std::size_t j = begin; j < end; ++j) {
+            for (int i = 0; i < columns_; ++i) {
+              cell_min_radius_[j * columns_ + i] =
+                  range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+            }
           }
-        }
-        return std::size_t(0);
-      }, 16);
+          return std::size_t(0);
+        }, 16);
+      }
     }
     expected_ = std::max(1.0, estimate_sample_count(field));
   }
@@ -169,6 +173,39 @@ class Sampler {
     std::size_t total = 0;
     for (std::size_t v : sums) total += v;
     return total;
+  }
+
+  /// cell_min_radius_ for a GridSizing: the range query's smallest radius over each cell's
+  /// box (the same pixels, so the same value), as a minimum over the pixel rows each grid row
+  /// meets, then over the pixel columns each cell meets: a few reads per cell, not a query.
+  void grid_cell_min_radii() {
+    const auto columns = static_cast<std::size_t>(columns_);
+    std::vector<int> c0(columns), c1(columns);
+    for (int i = 0; i < columns_; ++i) {
+      const Box box = clipped_box(i * cell_, 0, cell_);
+      c0[std::size_t(i)] = grid_->column_of(box.x0);
+      c1[std::size_t(i)] = grid_->column_of(box.x1);
+    }
+    parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
+      std::vector<float> column_min(std::size_t(grid_->columns()));
+      for (std::size_t j = begin; j < end; ++j) {
+        const Box box = clipped_box(0, double(j) * cell_, cell_);
+        const int r0 = grid_->row_of(box.y0), r1 = grid_->row_of(box.y1);
+        for (int c = 0; c < grid_->columns(); ++c) {
+          float m = grid_->cell_radius(c, r0);
+          for (int r = r0 + 1; r <= r1; ++r) m = std::min(m, grid_->cell_radius(c, r));
+          column_min[std::size_t(c)] = m;
+        }
+        for (int i = 0; i < columns_; ++i) {
+          float m = column_min[std::size_t(c0[std::size_t(i)])];
+          for (int c = c0[std::size_t(i)] + 1; c <= c1[std::size_t(i)]; ++c) {
+            m = std::min(m, column_min[std::size_t(c)]);
+          }
+          cell_min_radius_[j * std::size_t(columns_) + std::size_t(i)] = m;
+        }
+      }
+      return std::size_t(0);
+    }, 16);
   }
 
   void release_round_scratch() {

@@ -32,6 +32,13 @@ GridSizing::GridSizing(int columns, int rows, double cell_width, double cell_hei
                           " radii for " + std::to_string(columns) + " x " +
                           std::to_string(rows) + " cells");
   }
+  // A power of two has an exact inverse.
+  const auto exact_inverse = [](double v) {
+    int exponent = 0;
+    return std::frexp(v, &exponent) == 0.5 ? 1 / v : 0.0;
+  };
+  inverse_width_ = exact_inverse(cell_width);
+  inverse_height_ = exact_inverse(cell_height);
   const double cell_area = cell_width * cell_height;
   for (float r : radii) {
     if (!positive_finite(r)) throw InvalidArgument("sizing radius must be finite and positive");

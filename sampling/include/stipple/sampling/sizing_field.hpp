@@ -92,6 +92,18 @@ class GridSizing final : public SizingField {
   double cell_width() const { return cell_width_; }
   double cell_height() const { return cell_height_; }
   float cell_radius(int i, int j) const { return min_levels_[0][std::size_t(j) * columns_ + i]; }
+  /// The cell of a coordinate, clamped to the grid: floor(x / cell width), as a product when
+  /// the width is a power of two (then x * (1 / w) is x / w exactly, and a division is slow).
+  int column_of(double x) const {
+    const double c = std::floor(inverse_width_ ? x * inverse_width_ : x / cell_width_);
+    if (!(c >= 0)) return 0;
+    return c >= columns_ ? columns_ - 1 : static_cast<int>(c);
+  }
+  int row_of(double y) const {
+    const double c = std::floor(inverse_height_ ? y * inverse_height_ : y / cell_height_);
+    if (!(c >= 0)) return 0;
+    return c >= rows_ ? rows_ - 1 : static_cast<int>(c);
+  }
 
  private:
   struct Level {
@@ -100,19 +112,10 @@ class GridSizing final : public SizingField {
   RadiusRange large_range(int i0, int i1, int j0, int j1) const;
   void range_recursive(int level, int i, int j, int i0, int i1, int j0, int j1,
                        RadiusRange& out) const;
-  int column_of(double x) const {
-    const double c = std::floor(x / cell_width_);
-    if (!(c >= 0)) return 0;
-    return c >= columns_ ? columns_ - 1 : static_cast<int>(c);
-  }
-  int row_of(double y) const {
-    const double c = std::floor(y / cell_height_);
-    if (!(c >= 0)) return 0;
-    return c >= rows_ ? rows_ - 1 : static_cast<int>(c);
-  }
 
   int columns_, rows_;
   double cell_width_, cell_height_;
+  double inverse_width_ = 0, inverse_height_ = 0;  // 1 / size when exact, else 0
   std::vector<Level> levels_;
   std::vector<std::vector<float>> min_levels_, max_levels_;  // [0] is the grid itself
   double inverse_square_integral_ = 0;
