@@ -238,12 +238,13 @@ class Sampler {
   }
   // Cell index of a coordinate, clamped to the grid.
   int column_of(double x) const {
-    const double c = std::floor(x * inverse_cell_);
-    return c < 0 ? 0 : (c >= columns_ ? columns_ - 1 : static_cast<int>(c));
+    // floor() then clamping, with truncation: the two agree from 0 up, and below 0 is 0.
+    const double c = x * inverse_cell_;
+    return !(c >= 0) ? 0 : (c >= columns_ ? columns_ - 1 : static_cast<int>(c));
   }
   int row_of(double y) const {
-    const double c = std::floor(y * inverse_cell_);
-    return c < 0 ? 0 : (c >= rows_ ? rows_ - 1 : static_cast<int>(c));
+    const double c = y * inverse_cell_;
+    return !(c >= 0) ? 0 : (c >= rows_ ? rows_ - 1 : static_cast<int>(c));
   }
 
   Box clipped_box(double x0, double y0, double side) const {

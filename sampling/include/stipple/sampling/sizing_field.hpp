@@ -95,12 +95,13 @@ class GridSizing final : public SizingField {
   /// The cell of a coordinate, clamped to the grid: floor(x / cell width), as a product when
   /// the width is a power of two (then x * (1 / w) is x / w exactly, and a division is slow).
   int column_of(double x) const {
-    const double c = std::floor(inverse_width_ ? x * inverse_width_ : x / cell_width_);
+    // floor() then clamping, with truncation: the two agree from 0 up, and below 0 is 0.
+    const double c = inverse_width_ ? x * inverse_width_ : x / cell_width_;
     if (!(c >= 0)) return 0;
     return c >= columns_ ? columns_ - 1 : static_cast<int>(c);
   }
   int row_of(double y) const {
-    const double c = std::floor(inverse_height_ ? y * inverse_height_ : y / cell_height_);
+    const double c = inverse_height_ ? y * inverse_height_ : y / cell_height_;
     if (!(c >= 0)) return 0;
     return c >= rows_ ? rows_ - 1 : static_cast<int>(c);
   }
