@@ -363,6 +363,23 @@ class Sampler {
     candidates.clear();
     const double cx = std::min(x0 + side / 2, domain_.width);
     const double cy = std::min(y0 + side / 2, domain_.height);
+    if (kConstant || rmin_here <= 3 * cell_) {
+      // Every cell of the reach, without a branch on whether it holds a sample: an empty
+      // or covered cell has an infinite x (and radius 0 in a variable field), so it fails
+      // the distance test, which is rarely passed and so well predicted.
+      const int i0 = column_of(cx - rmin_here), i1 = column_of(cx + rmin_here);
+      const int j0 = row_of(cy - rmin_here), j1 = row_of(cy + rmin_here);
+      for (int j = j0; j <= j1; ++j) {
+        const std::size_t row = std::size_t(j) * columns_;
+        for (int i = i0; i <= i1; ++i) {
+          const Cell& c = cells_[row + i];
+          const double dx = c.x - cx, dy = c.y - cy;
+          const double m = std::min(radius_of(row + i), rmin_here);
+          if (dx * dx + dy * dy < m * m) candidates.push_back(row + i);
+        }
+      }
+      return;
+    }
     any_sample_near(cx, cy, rmin_here, [&](std::size_t k) {
       const Cell& c = cells_[k];
       const double dx = c.x - cx, dy = c.y - cy;
