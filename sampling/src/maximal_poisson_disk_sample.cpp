@@ -306,11 +306,35 @@ class Sampler {
     return false;
   }
 
+  /// A constant field's reach of r spans at most 4 cells a side (2 r < 3 cells): the 4 x 4
+  /// cells from (i, j), shifted in at the far borders, hold every cell of the reach around
+  /// (x, y). Loops of a fixed length are predicted where loops of 3 or 4 were not; the
+  /// extra cells only add samples that the distance test then judges as it should.
+  /// False when the grid is narrower than 4 cells.
+  bool window4(double x, double y, double r, int& i, int& j) const {
+    if (columns_ < 4 || rows_ < 4) return false;
+    i = std::min(column_of(x - r), columns_ - 4);
+    j = std::min(row_of(y - r), rows_ - 4);
+    return true;
+  }
+
   /// True when (x, y) with radius r conflicts with an existing sample (smaller-disk
   /// criterion: |x - s| < min(r, r_s) <= r, so only samples within r matter).
   bool conflicts(double x, double y, double r) const {
     if constexpr (kConstant) {
       // The hot loop of the uniform case, branch-free over empty cells.
+      if (int i0, j0; window4(x, y, r, i0, j0)) {
+        bool hit = false;
+        for (int j = j0; j < j0 + 4; ++j) {
+          const Cell* row = &cells_[std::size_t(j) * columns_ + std::size_t(i0)];
+          for (int i = 0; i < 4; ++i) {
+            const double dx = row[i].x - x, dy = row[i].y - y;  // infinite for an empty cell
+            hit |= dx * dx + dy * dy < r * r;
+          }
+          if (hit) return true;
+        }
+        return false;
+      }
       const int i0 = column_of(x - r), i1 = column_of(x + r);
       const int j0 = row_of(y - r), j1 = row_of(y + r);
       for (int j = j0; j <= j1; ++j) {
@@ -363,6 +387,25 @@ class Sampler {
     candidates.clear();
     const double cx = std::min(x0 + side / 2, domain_.width);
     const double cy = std::min(y0 + side / 2, domain_.height);
+    if constexpr (kConstant) {
+      // The 4 x 4 window, each sample within reach appended without a branch.
+      if (int i0, j0; window4(cx, cy, rmin_here, i0, j0)) {
+        std::size_t found[16];
+        std::size_t n = 0;
+        const double m2 = rmin_here * rmin_here;
+        for (int j = j0; j < j0 + 4; ++j) {
+          const std::size_t row = std::size_t(j) * columns_ + std::size_t(i0);
+          for (std::size_t i = 0; i < 4; ++i) {
+            const Cell& c = cells_[row + i];
+            const double dx = c.x - cx, dy = c.y - cy;
+            found[n] = row + i;
+            n += dx * dx + dy * dy < m2;
+          }
+        }
+        candidates.assign(found, found + n);
+        return;
+      }
+    }
     if (kConstant || rmin_here <= 3 * cell_) {
       // Every cell of the reach, without a branch on whether it holds a sample: an empty
       // or covered cell has an infinite x (and radius 0 in a variable field), so it fails
@@ -712,13 +755,16 @@ class Sampler {
       }
       return n;
     });
-    children.clear();
-    children.reserve(count);
+    // Each child written in place and kept by advancing over it, without a branch.
+    children.resize(count + 4);
+    std::size_t at = 0;
     for (std::size_t k = 0; k < squares.size(); ++k) {
       for (int c = 0; c < 4; ++c) {
-        if (survivors[k] >> c & 1) children.push_back(child(squares[k], c, half));
+        children[at] = child(squares[k], c, half);
+        at += survivors[k] >> c & 1;
       }
     }
+    children.resize(count);
     release(survivors);
     squares.swap(children);
     // The old list's buffer takes the next level's children, which are fewer than these
