@@ -31,6 +31,7 @@
 #include <numeric>
 #include <string>
 
+#include "huge_page_allocator.hpp"
 #include "stipple/sampling/random.hpp"
 #include "stipple/sampling/sift.hpp"
 
@@ -841,7 +842,8 @@ double diamond_angle(double x, double y) {
 
 class GridSifter {
  public:
-  GridSifter(std::vector<Sample>&& samples, double r, Domain domain, const SiftOptions& options)
+  GridSifter(detail::HugeVector<Sample>&& samples, double r, Domain domain,
+             const SiftOptions& options)
       : options_(options), domain_(domain), rng_(options.seed), r_(r), r2_(r * r),
         samples_(std::move(samples)) {
     reach2_ = 4 * r2_ * (1 - kCoverMargin);
@@ -902,6 +904,7 @@ class GridSifter {
     if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
     std::vector<Sample> out;
     out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
+    detail::advise_huge_pages(out.data(), out.capacity() * sizeof(Sample));
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       if (alive_[i]) out.push_back(samples_[i]);
     }
@@ -1490,8 +1493,10 @@ class GridSifter {
   double r_, r2_, reach2_ = 0, gather2_ = 0;
   double cell_ = 0, inv_cell_ = 0;
   std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
-  std::vector<Sample> samples_;
-  std::vector<Slot> grid_;
+  // The grid is scanned a few rows at a time, 40 kB apart at a million points: in huge pages,
+  // a scan misses the TLB far less, and filling them faults once per 2 MiB.
+  detail::HugeVector<Sample> samples_;
+  detail::HugeVector<Slot> grid_;
   std::vector<std::uint8_t> alive_;
   std::vector<Slot> partner_storage_;
   std::span<const Slot> around_, partners_;
@@ -2368,7 +2373,7 @@ std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& fie
       std::all_of(samples.begin(), samples.end(),
                   [&](const Sample& s) { return s.r == global.max; })) {
     // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
-    std::vector<Sample> copy;
+    detail::HugeVector<Sample> copy;
     copy.reserve(samples.size() + samples.size() / 2 + 1);
     copy.assign(samples.begin(), samples.end());
     GridSifter grid(std::move(copy), global.max, field.domain(), options);
