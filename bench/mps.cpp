@@ -8,9 +8,14 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <vector>
+
+#include <malloc.h>
+#include <unistd.h>
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -104,11 +109,33 @@ Run run_mps(const SizingField& field, std::uint64_t seed) {
   return {samples.size(), t1 - t0, w1 - w0, peak / double(samples.size())};
 }
 
+/// run_mps in a new process (this program again, with --run), as `stipple sample` runs: the
+/// memory is fresh, so every size pays for its page faults. (In one process, glibc reuses a
+/// small run's freed arrays for the next run but unmaps arrays of more than 32 MiB, so small
+/// sizes would run warm and large ones cold; a fork would copy-on-write the parent's heap.)
+Run run_mps_fresh(const SizingField& field, std::uint64_t seed) {
+  const Domain d = field.domain();
+  char command[256];
+  std::snprintf(command, sizeof command, "/proc/%d/exe --run %.17g %.17g %llu",
+                int(getpid()), d.width, d.height, static_cast<unsigned long long>(seed));
+  FILE* pipe = popen(command, "r");
+  Run r{};
+  const bool ok = pipe && std::fscanf(pipe, "%zu %lf %lf %lf", &r.points, &r.seconds, &r.wall,
+                                      &r.bytes_per_point) == 4;
+  if (pipe) pclose(pipe);
+  if (!ok) {
+    std::fprintf(stderr, "bench_mps: the run in a new process failed: %s\n", command);
+    std::exit(1);
+  }
+  return r;
+}
+
 /// The fastest of `runs` runs (other seeds), as benchmarks usually report.
-Run best_of(const SizingField& field, std::uint64_t seed, int runs) {
-  Run best = run_mps(field, seed);
+Run best_of(const SizingField& field, std::uint64_t seed, int runs, bool fresh) {
+  const auto run = fresh ? run_mps_fresh : run_mps;
+  Run best = run(field, seed);
   for (int k = 1; k < runs; ++k) {
-    const Run r = run_mps(field, seed + std::uint64_t(k));
+    const Run r = run(field, seed + std::uint64_t(k));
     if (r.points / r.seconds > best.points / best.seconds) best = r;
   }
   return best;
@@ -118,8 +145,20 @@ Run best_of(const SizingField& field, std::uint64_t seed, int runs) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc == 5 && std::strcmp(argv[1], "--run") == 0) {  // one run, for run_mps_fresh
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    ConstantSizing field({std::atof(argv[2]), std::atof(argv[3])}, 1);
+    const Run r = run_mps(field, std::strtoull(argv[4], nullptr, 10));
+    std::printf("%zu %.17g %.17g %.17g\n", r.points, r.seconds, r.wall, r.bytes_per_point);
+    return 0;
+  }
   auto one_thread = std::make_unique<tbb::global_control>(
       tbb::global_control::max_allowed_parallelism, 1);
+  // In this process every array comes from the heap and stays there once freed, so that
+  // repeated runs are warm at every size (glibc would unmap arrays of more than 32 MiB, and
+  // only large runs would pay for fresh pages again).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 
   std::printf("== interior density, r = 1 (paper MPS: 0.70; RSA saturation 0.697)\n");
   {
@@ -161,20 +200,23 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n== linearity, r = 1 (points/s should stay within 25%%; CPU time, best of 3 "
-              "at each size)\n");
+              "at each size, each run in a new process as the command line runs; in brackets "
+              "the same in this one process, where every size reuses warm memory)\n");
   {
     std::vector<double> targets = {1e5, 1e6, 4e6};
     if (quick) targets = {1e5, 4e5};
-    double first = 0;
+    double first = 0, first_warm = 0;
     for (double n : targets) {
       const double side = std::sqrt(n / 0.70);
       ConstantSizing field({side, side}, 1);
-      const Run run = best_of(field, 7, 3);
-      const double rate = run.points / run.seconds;
-      if (first == 0) first = rate;
+      const Run run = best_of(field, 7, 3, true);
+      const Run warm = best_of(field, 7, 3, false);
+      const double rate = run.points / run.seconds, warm_rate = warm.points / warm.seconds;
+      if (first == 0) first = rate, first_warm = warm_rate;
       std::printf("%8zu points: %.3f s CPU (%.3f s wall), %.0f points/s (%.2f of the first), "
-                  "%.1f bytes/point\n",
-                  run.points, run.seconds, run.wall, rate, rate / first, run.bytes_per_point);
+                  "%.1f bytes/point  [%.0f points/s, %.2f of the first]\n",
+                  run.points, run.seconds, run.wall, rate, rate / first, run.bytes_per_point,
+                  warm_rate, warm_rate / first_warm);
     }
   }
 
