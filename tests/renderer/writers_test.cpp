@@ -293,6 +293,37 @@ TEST(Writers, RepeatedWritesAreByteIdentical) {
   }
 }
 
+// Round dots of one radius go to the PDF as zero-length round-capped strokes, the few of
+// other radii as filled circles: pdftoppm (what a user prints with) must show the same ink as
+// the PNG, every dot counted once, the strokes' discs where the dots are.
+TEST(Writers, PdfStrokedAndFilledDotsShowTheSameInkAsThePng) {
+  Fixture f;
+  f.drawing.dots.clear();
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i) f.drawing.dots.push_back({5.0 + 10 * i, 5.0 + 10 * j, 2.0, 0});
+  for (int k = 0; k < 5; ++k) f.drawing.dots.push_back({10.0 + 20 * k, 10.0, 1.0 + 0.5 * k, 0});
+  TempDir dir;
+  write_drawing(f.drawing, f.page, dir / "a.png", OutputFormat::raster);
+  write_drawing(f.drawing, f.page, dir / "a.pdf", OutputFormat::pdf);
+  const auto dots = test::run_command("/usr/bin/python3 '" STIPPLE_SOURCE_DIR
+                                      "/tests/render/pdf_dots.py' '" + (dir / "a.pdf").string() +
+                                      "'");
+  ASSERT_EQ(dots.exit_code, 0) << dots.output;
+  EXPECT_EQ(std::stoul(dots.output), f.drawing.dots.size());
+  if (!fs::exists("/usr/bin/pdftoppm")) GTEST_SKIP() << "no pdftoppm";
+  const auto r = test::run_command("/usr/bin/pdftoppm -r 100 -gray -png -singlefile '" +
+                                   (dir / "a.pdf").string() + "' '" + (dir / "p").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Raster png = read_raster(dir / "a.png"), pdf = read_raster(dir / "p.png");
+  ASSERT_EQ(pdf.width, png.width);
+  EXPECT_NEAR(pdf.darkness(), png.darkness(), 0.01);
+  // A stroked dot's centre is ink, the paper between two dots is not: (5, 5) and (10, 5) mm
+  // (10 mm apart on a 100 mm page: the drawing unit is a millimetre here).
+  const auto px = [](double mm) { return int(std::lround(mm / 25.4 * 100)); };
+  EXPECT_LT(pdf.at(px(5), px(5), 0), 0.1);
+  EXPECT_GT(pdf.at(px(10), px(5), 0), 0.9);
+}
+
 TEST(Writers, GrayInksGiveOneChannel) {
   Fixture f;
   f.drawing.inks = {{"dark", {0.2, 0.2, 0.2}}, {"light", {0.6, 0.6, 0.6}}};
