@@ -39,7 +39,8 @@ inline void* counted_allocate(std::size_t n) {
 // mapping, up to the alignment, 2 MiB for the sampler's arrays, though it is never touched.)
 inline void* counted_aligned_allocate(std::size_t n, std::align_val_t alignment) {
   const std::size_t a = std::max(static_cast<std::size_t>(alignment), 2 * sizeof(std::size_t));
-  char* raw = static_cast<char*>(std::aligned_alloc(a, n + a));
+  // aligned_alloc wants a multiple of the alignment (AddressSanitizer insists).
+  char* raw = static_cast<char*>(std::aligned_alloc(a, (n + a + a - 1) / a * a));
   if (!raw) throw std::bad_alloc();
   char* p = raw + a;
   reinterpret_cast<std::size_t*>(p)[-1] = n;

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <tbb/global_control.h>
+
 #include "memory_counter.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 #include "stipple/sampling/sift.hpp"
@@ -409,6 +411,9 @@ void digest(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One thread: the sampler would otherwise run its rounds on every core, and the figures
+  // (sift/MPS above all) compare one thread's CPU time.
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   bool quick = false;
   std::vector<std::string> sections;
   for (int i = 1; i < argc; ++i) {
