@@ -20,9 +20,9 @@
 #include <thread>
 #include <vector>
 
-#include "atomic_output.hpp"
 #include <tbb/global_control.h>
 
+#include "atomic_output.hpp"
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"

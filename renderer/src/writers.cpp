@@ -134,6 +134,14 @@ void add_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> 
   }
 }
 
+// Fills the dots, at most kDotsPerPath a path.
+void fill_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
+  for (std::size_t start = 0; start < dots.size(); start += kDotsPerPath) {
+    add_dots(cr, drawing, dots.subspan(start, std::min(kDotsPerPath, dots.size() - start)));
+    cairo_fill(cr);
+  }
+}
+
 // Round dots as PDF draws them most compactly: a zero-length stroke with round caps, which
 // PDF paints as a filled circle of the line width (ISO 32000-1, 8.5.3.2). "x y m x y l" is a
 // sixth of the path of a four-Bezier circle, so Cairo writes and compresses a sixth as much.
@@ -170,11 +178,7 @@ void add_round_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::si
   }
   cairo_restore(cr);
   std::sort(filled.begin(), filled.end());  // back in drawing order
-  for (std::size_t start = 0; start < filled.size(); start += kDotsPerPath) {
-    add_dots(cr, drawing,
-             std::span(filled).subspan(start, std::min(kDotsPerPath, filled.size() - start)));
-    cairo_fill(cr);
-  }
+  fill_dots(cr, drawing, filled);
 }
 
 // Cairo user units of `units_per_mm` (points for PDF, pixels for raster) to drawing units.
@@ -223,11 +227,8 @@ void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const Ink
     set_color(cr, groups.inks[k].color);
     if (drawing.shape == DotShape::circle) {
       add_round_dots(cr, drawing, dots);
-      continue;
-    }
-    for (std::size_t start = 0; start < dots.size(); start += kDotsPerPath) {
-      add_dots(cr, drawing, dots.subspan(start, std::min(kDotsPerPath, dots.size() - start)));
-      cairo_fill(cr);
+    } else {
+      fill_dots(cr, drawing, dots);
     }
   }
   draw_strokes(cr, drawing, page, set_color);

@@ -23,7 +23,7 @@ inline void advise_huge_pages(void* p, std::size_t bytes) {
   const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
   const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
   if (end > begin) {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice: may be ignored
   }
 #endif
 }
@@ -32,7 +32,7 @@ template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr std::size_t huge_page = std::size_t(2) << 20;
-  // From one huge page up: below it rounding up wastes, above it one fault per 2 MiB beats
+  // From one huge page up (a smaller array holds no whole one): one fault per 2 MiB beats
   // 512 faults of 4 KiB (a fault costs microseconds in a virtual machine).
   static constexpr std::size_t threshold = huge_page;
 
@@ -47,7 +47,7 @@ struct HugePageAllocator {
       // Aligned, so that the whole huge pages start at the array; the tail past the last
       // whole one stays in small pages (no rounding up: nothing is wasted).
       void* p = ::operator new(bytes, std::align_val_t{huge_page});
-      madvise(p, bytes / huge_page * huge_page, MADV_HUGEPAGE);  // advice: may be ignored
+      advise_huge_pages(p, bytes);
       return static_cast<T*>(p);
     }
 #endif

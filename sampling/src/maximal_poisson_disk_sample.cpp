@@ -122,15 +122,17 @@ class Sampler {
       if (grid_) {
         grid_cell_min_radii();
       } else {
-        parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
-          for (std::size_t j = begin; j < end; ++j) {
-            for (int i = 0; i < columns_; ++i) {
-              cell_min_radius_[j * columns_ + i] =
-                  range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
-            }
-          }
-          return std::size_t(0);
-        }, 16);
+        for_each_chunk(
+            std::size_t(rows_),
+            [&](std::size_t, std::size_t begin, std::size_t end) {
+              for (std::size_t j = begin; j < end; ++j) {
+                for (int i = 0; i < columns_; ++i) {
+                  cell_min_radius_[j * columns_ + i] =
+                      range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+                }
+              }
+            },
+            16);
       }
     }
     expected_ = std::max(1.0, estimate_sample_count(field));
@@ -157,21 +159,29 @@ class Sampler {
   // Work is split into chunks of kChunk items, fixed by the item count alone (never by the
   // thread count), and small loops stay on the calling thread.
   static constexpr std::size_t kChunk = 2048;
-  static std::size_t chunk_count(std::size_t n, std::size_t chunk = kChunk) {
-    return n < 2 * chunk ? 1 : (n + chunk - 1) / chunk;
+
+  /// Calls f(c, begin, end) for the chunks c of [0, n), in parallel; returns the number of
+  /// chunks.
+  template <class F>
+  static std::size_t for_each_chunk(std::size_t n, F&& f, std::size_t chunk = kChunk) {
+    if (n < 2 * chunk) {
+      f(std::size_t(0), std::size_t(0), n);
+      return 1;
+    }
+    const std::size_t chunks = (n + chunk - 1) / chunk;
+    tbb::parallel_for(std::size_t(0), chunks,
+                      [&](std::size_t c) { f(c, c * chunk, std::min(n, (c + 1) * chunk)); });
+    return chunks;
   }
 
   /// The sum of f(begin, end) over the chunks of [0, n), computed in parallel.
   template <class F>
-  static std::size_t parallel_sum(std::size_t n, F&& f, std::size_t chunk = kChunk) {
-    const std::size_t chunks = chunk_count(n, chunk);
-    if (chunks == 1) return f(std::size_t(0), n);
-    std::vector<std::size_t> sums(chunks);
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-      sums[c] = f(c * chunk, std::min(n, (c + 1) * chunk));
-    });
+  static std::size_t parallel_sum(std::size_t n, F&& f) {
+    std::vector<std::size_t> sums(n / kChunk + 1);
+    const std::size_t chunks = for_each_chunk(
+        n, [&](std::size_t c, std::size_t begin, std::size_t end) { sums[c] = f(begin, end); });
     std::size_t total = 0;
-    for (std::size_t v : sums) total += v;
+    for (std::size_t c = 0; c < chunks; ++c) total += sums[c];
     return total;
   }
 
@@ -186,26 +196,28 @@ class Sampler {
       c0[std::size_t(i)] = grid_->column_of(box.x0);
       c1[std::size_t(i)] = grid_->column_of(box.x1);
     }
-    parallel_sum(std::size_t(rows_), [&](std::size_t begin, std::size_t end) {
-      std::vector<float> column_min(std::size_t(grid_->columns()));
-      for (std::size_t j = begin; j < end; ++j) {
-        const Box box = clipped_box(0, double(j) * cell_, cell_);
-        const int r0 = grid_->row_of(box.y0), r1 = grid_->row_of(box.y1);
-        for (int c = 0; c < grid_->columns(); ++c) {
-          float m = grid_->cell_radius(c, r0);
-          for (int r = r0 + 1; r <= r1; ++r) m = std::min(m, grid_->cell_radius(c, r));
-          column_min[std::size_t(c)] = m;
-        }
-        for (int i = 0; i < columns_; ++i) {
-          float m = column_min[std::size_t(c0[std::size_t(i)])];
-          for (int c = c0[std::size_t(i)] + 1; c <= c1[std::size_t(i)]; ++c) {
-            m = std::min(m, column_min[std::size_t(c)]);
+    for_each_chunk(
+        std::size_t(rows_),
+        [&](std::size_t, std::size_t begin, std::size_t end) {
+          std::vector<float> column_min(std::size_t(grid_->columns()));
+          for (std::size_t j = begin; j < end; ++j) {
+            const Box box = clipped_box(0, double(j) * cell_, cell_);
+            const int r0 = grid_->row_of(box.y0), r1 = grid_->row_of(box.y1);
+            for (int c = 0; c < grid_->columns(); ++c) {
+              float m = grid_->cell_radius(c, r0);
+              for (int r = r0 + 1; r <= r1; ++r) m = std::min(m, grid_->cell_radius(c, r));
+              column_min[std::size_t(c)] = m;
+            }
+            for (int i = 0; i < columns_; ++i) {
+              float m = column_min[std::size_t(c0[std::size_t(i)])];
+              for (int c = c0[std::size_t(i)] + 1; c <= c1[std::size_t(i)]; ++c) {
+                m = std::min(m, column_min[std::size_t(c)]);
+              }
+              cell_min_radius_[j * std::size_t(columns_) + std::size_t(i)] = m;
+            }
           }
-          cell_min_radius_[j * std::size_t(columns_) + std::size_t(i)] = m;
-        }
-      }
-      return std::size_t(0);
-    }, 16);
+        },
+        16);
   }
 
   void release_round_scratch() {
@@ -564,18 +576,17 @@ class Sampler {
           out.push_back({cell_of(entry), t, x, y, r});
         }
       };
-      const std::size_t chunks = chunk_count(n);
-      if (chunks == 1) {
-        collect(0, n, candidates_of_round_);
-      } else {
-        chunk_candidates_.resize(chunks);
-        tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-          chunk_candidates_[c].clear();
-          collect(c * kChunk, std::min(n, (c + 1) * kChunk), chunk_candidates_[c]);
-        });
-        for (const auto& part : chunk_candidates_) {
-          candidates_of_round_.insert(candidates_of_round_.end(), part.begin(), part.end());
-        }
+      // Each chunk's candidates go to its own list; one chunk fills the round's directly.
+      chunk_candidates_.resize(n / kChunk + 1);
+      const std::size_t chunks =
+          for_each_chunk(n, [&](std::size_t c, std::size_t begin, std::size_t end) {
+            if (end - begin == n) return collect(begin, end, candidates_of_round_);
+            chunk_candidates_[c].clear();
+            collect(begin, end, chunk_candidates_[c]);
+          });
+      for (std::size_t c = 0; chunks > 1 && c < chunks; ++c) {
+        candidates_of_round_.insert(candidates_of_round_.end(), chunk_candidates_[c].begin(),
+                                    chunk_candidates_[c].end());
       }
       // (3) and (4).
       const std::size_t clustered = mark_clustered();
@@ -755,8 +766,9 @@ class Sampler {
       }
       return n;
     });
-    // Each child written in place and kept by advancing over it, without a branch.
-    children.resize(count + 4);
+    // Each child written in place and kept by advancing over it, without a branch: after
+    // the last kept child, the dropped ones land in one spare slot past the end.
+    children.resize(count + 1);
     std::size_t at = 0;
     for (std::size_t k = 0; k < squares.size(); ++k) {
       for (int c = 0; c < 4; ++c) {

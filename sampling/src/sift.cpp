@@ -112,6 +112,86 @@ void convex_hull(const std::vector<Vec>& points, std::vector<Vec>& hull,
   hull.swap(scratch);
 }
 
+// Clips the convex polygon `poly` to {x : a.x * x.x + a.y * x.y <= b} (`side` and `scratch`
+// are reused storage); fewer than 3 vertices left make it empty.
+void clip_convex(std::vector<Vec>& poly, double ax, double ay, double b, std::vector<double>& side,
+                 std::vector<Vec>& scratch) {
+  const std::size_t m = poly.size();
+  side.resize(m);
+  bool any_out = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    side[i] = ax * poly[i].x + ay * poly[i].y - b;
+    any_out |= side[i] > 0;
+  }
+  if (!any_out) return;
+  scratch.clear();
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = i + 1 == m ? 0 : i + 1;
+    const double si = side[i], sj = side[j];
+    if (si <= 0) scratch.push_back(poly[i]);
+    if ((si <= 0) != (sj <= 0)) {
+      const double t = si / (si - sj);
+      scratch.push_back(
+          {poly[i].x + t * (poly[j].x - poly[i].x), poly[i].y + t * (poly[j].y - poly[i].y)});
+    }
+  }
+  poly.swap(scratch);
+  if (poly.size() < 3) poly.clear();
+}
+
+// Orders one pass's pairs (options.order): shortest first, swept in x within horizontal
+// strips of `strip` (one strip after the other: a sweep over the whole height jumps across
+// the domain from one pair to the next, a cache miss for every vertex it touches; a strip
+// keeps the front, and so the density, the same), or at random.
+void order_pairs(std::vector<PairKey>& pairs, const std::vector<Sample>& samples,
+                 const SiftOptions& options, double strip, double width, std::size_t pass) {
+  auto by_key = [](const PairKey& a, const PairKey& b) {
+    if (a.key != b.key) return a.key < b.key;
+    if (a.u != b.u) return a.u < b.u;
+    return a.v < b.v;
+  };
+  switch (options.order) {
+    case PairOrder::shortest_first:
+      for (PairKey& p : pairs) {
+        const double dx = samples[p.u].x - samples[p.v].x;
+        const double dy = samples[p.u].y - samples[p.v].y;
+        p.key = dx * dx + dy * dy;
+      }
+      std::sort(pairs.begin(), pairs.end(), by_key);
+      break;
+    case PairOrder::sweep: {
+      const double span = 2 * width + 1;
+      for (PairKey& p : pairs) {
+        const Sample& a = samples[p.u];
+        const Sample& b = samples[p.v];
+        p.key = std::floor(0.5 * (a.y + b.y) / strip) * span + (a.x + b.x);
+      }
+      std::sort(pairs.begin(), pairs.end(), by_key);
+      break;
+    }
+    case PairOrder::random: {
+      // Sorted first, so that the permutation does not depend on the triangulation's
+      // internal order.
+      for (PairKey& p : pairs) p.key = 0;
+      std::sort(pairs.begin(), pairs.end(), by_key);
+      Rng shuffle = Rng::derive(options.seed, 1000 + pass);
+      for (std::size_t i = pairs.size(); i > 1; --i) {
+        std::swap(pairs[i - 1], pairs[shuffle.below(i)]);
+      }
+      break;
+    }
+  }
+}
+
+// The corners' box [x0, x1] x [y0, y1] cut to where o can be within `reach` of its extreme
+// corners (it must cover them all); false when nothing is left.
+bool cut_to_reach(double& x0, double& y0, double& x1, double& y1, double reach) {
+  const double cx0 = std::max(x0, x1 - reach), cx1 = std::min(x1, x0 + reach);
+  const double cy0 = std::max(y0, y1 - reach), cy1 = std::min(y1, y0 + reach);
+  x0 = cx0, x1 = cx1, y0 = cy0, y1 = cy1;
+  return x0 <= x1 && y0 <= y1;
+}
+
 // The flat-quadtree search for a replacement o shared by the sifters: starts from the square
 // of `side` at (gx0, gy0) (global coordinates), keeps the squares `survives(x0, y0, side)`
 // accepts, throws darts judged by `judge(ox, oy)` (slack > 0 when valid), and halves the
@@ -199,7 +279,8 @@ class Sifter {
       collect_pairs(dirty, pairs);
       if (pairs.empty()) break;
       ++stats.passes;
-      order_pairs(pairs, stats.passes);
+      order_pairs(pairs, samples_, options_, kSweepStrip * field_.global_range().max, domain_.width,
+                  stats.passes);
       std::fill(dirty.begin(), dirty.end(), 0);
       for (std::size_t i = 0; i < pairs.size(); ++i) {
         const PairKey& pair = pairs[i];
@@ -321,75 +402,7 @@ class Sifter {
     }
   }
 
-  void order_pairs(std::vector<PairKey>& pairs, std::size_t pass) {
-    auto by_key = [](const PairKey& a, const PairKey& b) {
-      if (a.key != b.key) return a.key < b.key;
-      if (a.u != b.u) return a.u < b.u;
-      return a.v < b.v;
-    };
-    switch (options_.order) {
-      case PairOrder::shortest_first:
-        for (PairKey& p : pairs) {
-          const double dx = samples_[p.u].x - samples_[p.v].x;
-          const double dy = samples_[p.u].y - samples_[p.v].y;
-          p.key = dx * dx + dy * dy;
-        }
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        break;
-      case PairOrder::sweep: {
-        // Swept in x within horizontal strips, one strip after the other: a sweep over the
-        // whole height jumps across the domain from one pair to the next, a cache miss for
-        // every vertex it touches; a strip keeps the front, and so the density, the same.
-        const double strip = kSweepStrip * field_.global_range().max;
-        const double span = 2 * domain_.width + 1;
-        for (PairKey& p : pairs) {
-          const Sample& a = samples_[p.u];
-          const Sample& b = samples_[p.v];
-          p.key = std::floor(0.5 * (a.y + b.y) / strip) * span + (a.x + b.x);
-        }
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        break;
-      }
-      case PairOrder::random: {
-        // Sorted first, so that the permutation does not depend on the triangulation's
-        // internal order.
-        for (PairKey& p : pairs) p.key = 0;
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        Rng shuffle = Rng::derive(options_.seed, 1000 + pass);
-        for (std::size_t i = pairs.size(); i > 1; --i) {
-          std::swap(pairs[i - 1], pairs[shuffle.below(i)]);
-        }
-        break;
-      }
-    }
-  }
-
   // --- one pair --------------------------------------------------------------------------------
-
-  // Clips the convex polygon `poly` to {x : a.x * x.x + a.y * x.y <= b}.
-  void clip(std::vector<Vec>& poly, double ax, double ay, double b) {
-    const std::size_t m = poly.size();
-    side_.resize(m);
-    bool any_out = false;
-    for (std::size_t i = 0; i < m; ++i) {
-      side_[i] = ax * poly[i].x + ay * poly[i].y - b;
-      any_out |= side_[i] > 0;
-    }
-    if (!any_out) return;
-    clip_out_.clear();
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = i + 1 == m ? 0 : i + 1;
-      const double si = side_[i], sj = side_[j];
-      if (si <= 0) clip_out_.push_back(poly[i]);
-      if ((si <= 0) != (sj <= 0)) {
-        const double t = si / (si - sj);
-        clip_out_.push_back(
-            {poly[i].x + t * (poly[j].x - poly[i].x), poly[i].y + t * (poly[j].y - poly[i].y)});
-      }
-    }
-    poly.swap(clip_out_);
-    if (poly.size() < 3) poly.clear();
-  }
 
   static bool inside_convex(const std::vector<Vec>& poly, std::size_t begin, std::size_t end,
                             const Vec& p, double tolerance) {
@@ -424,10 +437,10 @@ class Sifter {
     poly.push_back({x1, y0});
     poly.push_back({x1, y1});
     poly.push_back({x0, y1});
-    clip(poly, 2 * (other.x - c.x), 2 * (other.y - c.y), other.pw - c.pw);
+    clip_convex(poly, 2 * (other.x - c.x), 2 * (other.y - c.y), other.pw - c.pw, side_, clip_out_);
     for (const LocalDisk& j : near_) {
       if (poly.empty()) return;
-      clip(poly, 2 * (j.x - c.x), 2 * (j.y - c.y), j.pw - c.pw);
+      clip_convex(poly, 2 * (j.x - c.x), 2 * (j.y - c.y), j.pw - c.pw, side_, clip_out_);
     }
   }
 
@@ -1355,10 +1368,8 @@ class GridSifter {
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    const double reach = r_;
-    const double x0 = std::max(box_x0_, box_x1_ - reach), x1 = std::min(box_x1_, box_x0_ + reach);
-    const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
-    if (!(x0 <= x1 && y0 <= y1)) return false;
+    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
+    if (!cut_to_reach(x0, y0, x1, y1, r_)) return false;
     const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
     return quadtree_search(
         gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
@@ -1710,7 +1721,8 @@ class VarSifter {
       collect_pairs(dirty, pairs);
       if (pairs.empty()) break;
       ++stats.passes;
-      order_pairs(pairs, stats.passes);
+      order_pairs(pairs, samples_, options_, kSweepStrip * field_.global_range().max, domain_.width,
+                  stats.passes);
       std::fill(dirty.begin(), dirty.end(), 0);
       for (std::size_t i = 0; i < pairs.size(); ++i) {
         const PairKey& pair = pairs[i];
@@ -1852,7 +1864,7 @@ class VarSifter {
       const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
       if (d2 >= (r + e.r) * (r + e.r)) return;
       // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
-      clip(2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack);
+      clip_convex(poly_, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, side_, clip_out_);
       empty = poly_.empty();
     });
     if (empty) return true;
@@ -1871,31 +1883,6 @@ class VarSifter {
       best = std::min(best, px * px + py * py);
     }
     return !inside && best > r * r * (1 + 1e-6);
-  }
-
-  // Clips poly_ (convex, counter-clockwise) to {y : ax y.x + ay y.y <= b}.
-  void clip(double ax, double ay, double b) {
-    const std::size_t m = poly_.size();
-    bool any_out = false;
-    side_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      side_[i] = ax * poly_[i].x + ay * poly_[i].y - b;
-      any_out |= side_[i] > 0;
-    }
-    if (!any_out) return;
-    clip_out_.clear();
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = i + 1 == m ? 0 : i + 1;
-      const double si = side_[i], sj = side_[j];
-      if (si <= 0) clip_out_.push_back(poly_[i]);
-      if ((si <= 0) != (sj <= 0)) {
-        const double t = si / (si - sj);
-        clip_out_.push_back({poly_[i].x + t * (poly_[j].x - poly_[i].x),
-                             poly_[i].y + t * (poly_[j].y - poly_[i].y)});
-      }
-    }
-    poly_.swap(clip_out_);
-    if (poly_.size() < 3) poly_.clear();
   }
 
   bool blocks_valid() const {
@@ -1932,44 +1919,6 @@ class VarSifter {
         const double dx = e.x - s.x, dy = e.y - s.y, rr = e.r + s.r;
         if (dx * dx + dy * dy < rr * rr) pairs.push_back({std::min(u, v), std::max(u, v), 0});
       });
-    }
-  }
-
-  void order_pairs(std::vector<PairKey>& pairs, std::size_t pass) {
-    auto by_key = [](const PairKey& a, const PairKey& b) {
-      if (a.key != b.key) return a.key < b.key;
-      if (a.u != b.u) return a.u < b.u;
-      return a.v < b.v;
-    };
-    switch (options_.order) {
-      case PairOrder::shortest_first:
-        for (PairKey& p : pairs) {
-          const double dx = samples_[p.u].x - samples_[p.v].x;
-          const double dy = samples_[p.u].y - samples_[p.v].y;
-          p.key = dx * dx + dy * dy;
-        }
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        break;
-      case PairOrder::sweep: {
-        const double strip = kSweepStrip * field_.global_range().max;
-        const double span = 2 * domain_.width + 1;
-        for (PairKey& p : pairs) {
-          const Sample& a = samples_[p.u];
-          const Sample& b = samples_[p.v];
-          p.key = std::floor(0.5 * (a.y + b.y) / strip) * span + (a.x + b.x);
-        }
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        break;
-      }
-      case PairOrder::random: {
-        for (PairKey& p : pairs) p.key = 0;
-        std::sort(pairs.begin(), pairs.end(), by_key);
-        Rng shuffle = Rng::derive(options_.seed, 1000 + pass);
-        for (std::size_t i = pairs.size(); i > 1; --i) {
-          std::swap(pairs[i - 1], pairs[shuffle.below(i)]);
-        }
-        break;
-      }
     }
   }
 
@@ -2225,10 +2174,8 @@ class VarSifter {
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    const double reach = r_max_;
-    const double x0 = std::max(box_x0_, box_x1_ - reach), x1 = std::min(box_x1_, box_x0_ + reach);
-    const double y0 = std::max(box_y0_, box_y1_ - reach), y1 = std::min(box_y1_, box_y0_ + reach);
-    if (!(x0 <= x1 && y0 <= y1)) return false;
+    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
+    if (!cut_to_reach(x0, y0, x1, y1, r_max_)) return false;
     const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
     return quadtree_search(
         gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,

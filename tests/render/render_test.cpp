@@ -248,13 +248,11 @@ TEST_F(Render, SameInputsGiveByteIdenticalOutputsWhateverTheThreadCount) {
                                q(dir / (s + ".pdf")) + " --seed 7 --dpi 100 -q" + threads);
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  for (const char* ext : {".png", ".svg", ".pdf"}) {
-    EXPECT_EQ(read_file(dir / (std::string("1") + ext)), read_file(dir / (std::string("4") + ext)))
-        << ext;
-  }
-  for (const char* ext : {".png", ".svg", ".pdf"}) {
-    EXPECT_EQ(read_file(dir / (std::string("1") + ext)), read_file(dir / (std::string("2") + ext)))
-        << ext;
+  for (const std::string other : {"2", "4"}) {
+    for (const char* ext : {".png", ".svg", ".pdf"}) {
+      EXPECT_EQ(read_file(dir / ("1" + std::string(ext))), read_file(dir / (other + ext)))
+          << other << ext;
+    }
   }
   const auto r = run_stipple("render " + q(shared_image("coffee.png")) + " -o " +
                              q(dir / "3.svg") + " --seed 8 --dpi 100 -q");

@@ -26,6 +26,21 @@ void expect_valid(const std::vector<Sample>& in, const std::vector<Sample>& out,
   for (const Sample& s : out) EXPECT_TRUE(domain.contains(s.x, s.y));
 }
 
+// The sample with its disks `factor` times bigger wherever no bigger one lies within `apart`
+// (in sample order), so that the big disks conflict with nothing.
+std::vector<Sample> enlarge_apart(const std::vector<Sample>& mps, double factor, double apart) {
+  std::vector<Sample> in;
+  for (const Sample& m : mps) {
+    bool near_big = false;
+    for (const Sample& t : in) {
+      near_big |=
+          t.r > m.r && (t.x - m.x) * (t.x - m.x) + (t.y - m.y) * (t.y - m.y) < apart * apart;
+    }
+    in.push_back({m.x, m.y, near_big ? m.r : factor * m.r});
+  }
+  return in;
+}
+
 TEST(SiftBlocks, VariableFixturesTakeTheBlockPath) {
   for (const test::FieldCase& c : test::variable_cases()) {
     SCOPED_TRACE(c.name);
@@ -88,15 +103,8 @@ TEST(SiftBlocks, WideRadiusRangeFallsBackToTheTriangulation) {
 TEST(SiftBlocks, ForeignRadiiOnTheBlockPath) {
   ConstantSizing field(Domain{40, 30}, 1.5);
   const std::vector<Sample> mps = maximal_poisson_disk_sample(field, {});
-  std::vector<Sample> in;
-  for (const Sample& m : mps) {
-    // Bigger disks, none within 1.8 of another big one: still conflict-free and covering.
-    bool near_big = false;
-    for (const Sample& t : in) {
-      near_big |= t.r > 1.5 && (t.x - m.x) * (t.x - m.x) + (t.y - m.y) * (t.y - m.y) < 1.8 * 1.8;
-    }
-    in.push_back({m.x, m.y, near_big ? m.r : 1.2 * m.r});
-  }
+  // Bigger disks, none within 1.8 of another big one: still conflict-free and covering.
+  const std::vector<Sample> in = enlarge_apart(mps, 1.2, 1.8);
   ASSERT_TRUE(find_conflicts(in).empty());
   SiftOptions options;
   options.validate_triangulation = true;
@@ -115,14 +123,7 @@ TEST(SiftBlocks, BigDisksAmongSmallOnes) {
     MpsOptions mps_options;
     mps_options.seed = seed;
     const std::vector<Sample> mps = maximal_poisson_disk_sample(field, mps_options);
-    std::vector<Sample> in;
-    for (const Sample& m : mps) {
-      bool near_big = false;
-      for (const Sample& t : in) {
-        near_big |= t.r > 1.5 && (t.x - m.x) * (t.x - m.x) + (t.y - m.y) * (t.y - m.y) < 7 * 7;
-      }
-      in.push_back({m.x, m.y, near_big ? m.r : 3 * m.r});
-    }
+    const std::vector<Sample> in = enlarge_apart(mps, 3, 7);
     ASSERT_TRUE(find_conflicts(in).empty());
     for (PairOrder order : {PairOrder::sweep, PairOrder::random}) {
       SiftOptions options;
