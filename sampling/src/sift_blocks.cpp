@@ -1,0 +1,806 @@
+// Sifting samples of any radii on per-block sample lists, without a triangulation (sift.cpp
+// picks this path when the radii span at most a factor of 64).
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sift_common.hpp"
+
+namespace stipple::sift_detail {
+namespace {
+
+// --- variable radii: blocks of sample lists instead of the triangulation ---------------------
+//
+// The same exact judgement as the grid path, for disks of any radii. Removing p and q uncovers
+// only points of D_p ∪ D_q, and among those exactly the ones no disk of
+// N = {k : D_k meets D_p or D_q} covers:
+//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
+// Its boundary is made of arcs of the circles of N ∪ {p, q} and pieces of the rectangle's
+// sides, so |x - o| is largest over V at a corner (a crossing of two circles, of a circle and
+// a side, or a rectangle corner, each in V) or at the farthest point of a circle from o when
+// that point is in V; judge() checks all of them against r(o) = field.radius(o). o is drawn in
+// D_p ∪ D_q, outside every disk of N: a disk not in N misses D_p ∪ D_q, so |x_i - o| >= r_i
+// for every remaining sample (eq. 2a). Neither conflict-freeness nor uncovered centres are
+// assumed; a pair whose void has no corner at all is kept.
+// Samples live in per-block lists (block side at least 2 r_min), each block with the largest
+// radius in it, so that a scan visits only the blocks whose disks can reach the query.
+// Redundant samples, whose own disk misses their power cell (their disk is covered by the
+// others': this includes CGAL's hidden vertices), are dropped at the start and whenever a new
+// disk covers a centre.
+
+class VarSifter {
+ public:
+  VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
+      : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
+    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+    samples_.reserve(input.size() + input.size() / 2 + 1);
+    samples_.assign(input.begin(), input.end());
+  }
+
+  // False when the blocks would not fit the radii (the triangulation path takes over).
+  bool build() {
+    const RadiusRange global = field_.global_range();
+    double rmin = global.min, rmax = global.max;
+    for (const Sample& s : samples_) {
+      rmin = std::min(rmin, s.r);
+      rmax = std::max(rmax, s.r);
+    }
+    if (!(rmin > 0) || !std::isfinite(rmax)) return false;
+    rmax_ = rmax;
+    block_ = std::max(2 * rmin, 0.25 * rmax);
+    if (block_ > 16 * rmin) return false;  // too wide a radius range for one block size
+    const double n = double(samples_.size());
+    while (true) {
+      const double cells =
+          std::ceil(domain_.width / block_ + 1e-9) * std::ceil(domain_.height / block_ + 1e-9);
+      if (cells <= 4 * n + 4096) break;
+      block_ *= 2;
+      if (block_ > 16 * rmin) return false;
+    }
+    inv_block_ = 1 / block_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_block_) + 1;
+    rows_ = static_cast<std::size_t>(domain_.height * inv_block_) + 1;
+    blocks_.assign(columns_ * rows_, {});
+    block_r_.assign(columns_ * rows_, 0);
+    super_ = kSuper * block_;
+    inv_super_ = 1 / super_;
+    scolumns_ = (columns_ + kSuper - 1) / kSuper;
+    srows_ = (rows_ + kSuper - 1) / kSuper;
+    super_r_.assign(scolumns_ * srows_, 0);
+    // The field's largest radius over each block: bounds for boxes without a field query.
+    field_max_.resize(columns_ * rows_);
+    field_min_.resize(columns_ * rows_);
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        const Box box{double(cx) * block_, double(cy) * block_,
+                      std::min(domain_.width, double(cx + 1) * block_),
+                      std::min(domain_.height, double(cy + 1) * block_)};
+        const RadiusRange range = field_.radius_range(box);
+        field_max_[cy * columns_ + cx] = range.max;
+        field_min_[cy * columns_ + cx] = range.min;
+      }
+    }
+    alive_.reserve(samples_.capacity());
+    alive_.assign(samples_.size(), 1);
+    for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
+    return true;
+  }
+
+  std::vector<Sample> run(SiftStats& stats) {
+    stats = {};
+    stats.points_in = samples_.size();
+    // Redundant input samples: only a sample whose centre another disk covers can be one.
+    for (std::uint32_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i] && centre_covered(i) && redundant(i)) drop(i);
+    }
+    if (options_.order == PairOrder::sweep) {
+      sweep_passes(stats);
+    } else {
+      sorted_passes(stats);
+    }
+    stats.hidden_dropped = dropped_;
+    if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
+    std::vector<Sample> out;
+    out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  // Sweep order: the blocks in strips of kSweepStrip r_max rows, bottom to top, each swept
+  // column by column; every dirty sample u met is tried with its partners that are clean or
+  // come later (a pair of two dirty samples in one block: from the smaller index). The pair's
+  // neighbours are filtered from one scan per u, shared by all of u's partners (only a
+  // replacement changes the blocks, and it removes u).
+  std::size_t sweep_position(double x, double y) const {
+    const std::size_t cx = column_of(x), cy = row_of(y), strip = cy / strip_rows_;
+    return (strip * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
+  }
+
+  void sweep_passes(SiftStats& stats) {
+    strip_rows_ = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(kSweepStrip * field_.global_range().max / block_)));
+    std::vector<std::uint8_t> now(samples_.size(), 1), next;
+    double reported = 0;
+    std::size_t visited = 0;
+    while (true) {
+      next.assign(samples_.size(), 0);
+      const std::size_t tried = stats.pairs_tried;
+      ++stats.passes;
+      const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
+      for (std::size_t strip = 0; strip < strips; ++strip) {
+        const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
+        for (std::size_t cx = 0; cx < columns_; ++cx) {
+          for (std::size_t cy = y0; cy < y1; ++cy) {
+            const std::vector<Entry>& list = blocks_[cy * columns_ + cx];
+            if (list.empty()) continue;
+            visit_.clear();
+            for (const Entry& e : list) visit_.push_back(e.index);
+            const std::size_t position = (strip * columns_ + cx) * strip_rows_ + (cy - y0);
+            for (const std::uint32_t u : visit_) {
+              if (!alive_[u] || !now[u]) continue;
+              if (options_.progress && (++visited & 4095) == 0) {
+                const double fraction = double(cy * columns_ + cx) / double(blocks_.size());
+                const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
+                reported = std::max(reported, std::min(0.99, f));
+                options_.progress(reported);
+              }
+              const Sample su = samples_[u];
+              partners_.clear();
+              double reach = su.r;  // N holds the disks meeting D_u too
+              scan(su.x, su.y, su.r, [&](const Entry& e) {
+                const std::uint32_t v = e.index;
+                if (v == u) return;
+                const double dx = e.x - su.x, dy = e.y - su.y, rr = e.r + su.r;
+                const double d2 = dx * dx + dy * dy;
+                if (d2 >= rr * rr) return;
+                if (now[v]) {
+                  const std::size_t pv = sweep_position(e.x, e.y);
+                  if (pv < position || (pv == position && v < u)) return;
+                }
+                partners_.push_back(v);
+                reach = std::max(reach, std::sqrt(d2) + e.r);
+              });
+              if (partners_.empty()) continue;
+              // Every disk meeting D_u or D_v lies within reach + its radius of u
+              // (reach >= r_u, and >= |u - v| + r_v for every partner v).
+              cands_.clear();
+              reach *= 1 + 1e-6;
+              scan(su.x, su.y, reach, [&](const Entry& e) {
+                const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + 1e-6);
+                if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
+              });
+              for (const std::uint32_t v : partners_) {
+                ++stats.pairs_tried;
+                if (try_pair(u, v, next, &cands_)) {
+                  ++stats.pairs_replaced;
+                  now.resize(samples_.size(), 1);
+                  break;
+                }
+              }
+            }
+          }
+        }
+      }
+      if (stats.pairs_tried == tried) {
+        --stats.passes;
+        break;
+      }
+      now.swap(next);
+      now.resize(samples_.size(), 0);
+    }
+  }
+
+  void sorted_passes(SiftStats& stats) {
+    std::vector<std::uint8_t> dirty(samples_.size(), 1);
+    std::vector<PairKey> pairs;
+    double reported = 0;
+    while (true) {
+      collect_pairs(dirty, pairs);
+      if (pairs.empty()) break;
+      ++stats.passes;
+      order_pairs(pairs, samples_, options_, kSweepStrip * field_.global_range().max, domain_.width,
+                  stats.passes);
+      std::fill(dirty.begin(), dirty.end(), 0);
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const PairKey& pair = pairs[i];
+        if (!alive_[pair.u] || !alive_[pair.v]) continue;
+        ++stats.pairs_tried;
+        if (try_pair(pair.u, pair.v, dirty)) ++stats.pairs_replaced;
+        if (options_.progress && (i & 4095) == 0) {
+          const double pass_fraction = double(i) / double(pairs.size());
+          const double f = 1.0 - (1.0 - pass_fraction) / double(stats.passes * stats.passes);
+          reported = std::max(reported, std::min(0.99, f));
+          options_.progress(reported);
+        }
+      }
+      dirty.resize(samples_.size(), 0);
+    }
+  }
+
+  struct Entry {
+    double x, y, r;
+    std::uint32_t index;
+  };
+  struct Disk {  // relative to the pair's midpoint
+    double x, y, r, r2;
+    std::uint32_t index;
+    float angle;
+  };
+
+  std::size_t column_of(double x) const {
+    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_block_)));
+  }
+  std::size_t row_of(double y) const {
+    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_block_)));
+  }
+  std::size_t block_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
+
+  void insert(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const std::size_t b = block_of(s.x, s.y);
+    blocks_[b].push_back({s.x, s.y, s.r, i});
+    block_r_[b] = std::max(block_r_[b], s.r);
+    // A bound only ever raised: erasing leaves it valid.
+    double& sr = super_r_[(row_of(s.y) / kSuper) * scolumns_ + column_of(s.x) / kSuper];
+    sr = std::max(sr, s.r);
+  }
+
+  void erase(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const std::size_t b = block_of(s.x, s.y);
+    std::vector<Entry>& list = blocks_[b];
+    double r = 0;
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      if (list[j].index == i) {
+        list.erase(list.begin() + std::ptrdiff_t(j));  // keeps the order: deterministic scans
+        --j;
+        continue;
+      }
+      r = std::max(r, list[j].r);
+    }
+    block_r_[b] = r;
+  }
+
+  void drop(std::uint32_t i) {
+    erase(i);
+    alive_[i] = 0;
+    ++dropped_;
+  }
+
+  // Calls visit(entry) for every live sample whose disk can meet the disk (x, y, reach) (the
+  // entry's own radius is added to reach when pruning blocks; the caller tests exactly).
+  template <class Visit>
+  void scan(double x, double y, double reach, Visit&& visit) const {
+    // The largest radius of the superblocks whose disks can reach the query bounds the window:
+    // a disk meeting it lies in a superblock at distance < reach + r <= reach + its bound.
+    double local = 0;
+    {
+      const double far = reach + rmax_;
+      const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
+      const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
+      const std::size_t ax0 = static_cast<std::size_t>(sx0),
+                        ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
+      const std::size_t ay0 = static_cast<std::size_t>(sy0),
+                        ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
+      for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
+        const double by0 = double(sy) * super_, by1 = by0 + super_;
+        const double dy = std::max({0.0, by0 - y, y - by1});
+        for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
+          const double r = super_r_[sy * scolumns_ + sx];
+          if (r <= local) continue;
+          const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
+          const double dx = std::max({0.0, bx0 - x, x - bx1});
+          const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
+          if (dx * dx + dy * dy < limit * limit) local = r;
+        }
+      }
+    }
+    const double far = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
+    const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
+    const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const double by0 = double(cy) * block_, by1 = by0 + block_;
+      const double dy = std::max({0.0, by0 - y, y - by1});
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const std::size_t b = cy * columns_ + cx;
+        if (blocks_[b].empty()) continue;
+        const double bx0 = double(cx) * block_, bx1 = bx0 + block_;
+        const double dx = std::max({0.0, bx0 - x, x - bx1});
+        const double limit = (reach + block_r_[b]) * (1 + 1e-6) + 1e-9 * block_;
+        if (dx * dx + dy * dy >= limit * limit) continue;
+        for (const Entry& e : blocks_[b]) visit(e);
+      }
+    }
+  }
+
+  bool centre_covered(std::uint32_t i) const {
+    const Sample& s = samples_[i];
+    bool covered = false;
+    scan(s.x, s.y, 0, [&](const Entry& e) {
+      if (e.index == i) return;
+      const double dx = e.x - s.x, dy = e.y - s.y;
+      covered |= dx * dx + dy * dy < e.r * e.r;
+    });
+    return covered;
+  }
+
+  // Whether i's power cell misses D_i ∩ domain (then the others cover D_i ∩ domain: every point
+  // of it lies in the cell of some j with pow_j <= pow_i < 0). Only disks meeting D_i can own a
+  // point of D_i; the cell is enlarged a little, so that only a clear miss counts.
+  bool redundant(std::uint32_t i) {
+    const Sample& s = samples_[i];
+    const double r = s.r, slack = 1e-7 * r * r;
+    poly_.clear();
+    const double x0 = std::max(-s.x, -r), x1 = std::min(domain_.width - s.x, r);
+    const double y0 = std::max(-s.y, -r), y1 = std::min(domain_.height - s.y, r);
+    if (!(x0 < x1 && y0 < y1)) return false;
+    poly_ = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    bool empty = false;
+    scan(s.x, s.y, r, [&](const Entry& e) {
+      if (empty || e.index == i) return;
+      const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
+      if (d2 >= (r + e.r) * (r + e.r)) return;
+      // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
+      clip_convex(poly_, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, side_, clip_out_);
+      empty = poly_.empty();
+    });
+    if (empty) return true;
+    // Distance from x_i (the origin) to the convex polygon.
+    const std::size_t m = poly_.size();
+    bool inside = true;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < m; ++a) {
+      const Vec& u = poly_[a];
+      const Vec& v = poly_[a + 1 == m ? 0 : a + 1];
+      const double ex = v.x - u.x, ey = v.y - u.y;
+      if (ex * (-u.y) - ey * (-u.x) < 0) inside = false;
+      const double l2 = ex * ex + ey * ey;
+      const double t = l2 > 0 ? std::clamp(-(u.x * ex + u.y * ey) / l2, 0.0, 1.0) : 0.0;
+      const double px = u.x + t * ex, py = u.y + t * ey;
+      best = std::min(best, px * px + py * py);
+    }
+    return !inside && best > r * r * (1 + 1e-6);
+  }
+
+  bool blocks_valid() const {
+    std::size_t alive = 0, listed = 0;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (!alive_[i]) continue;
+      ++alive;
+      const auto& list = blocks_[block_of(samples_[i].x, samples_[i].y)];
+      std::size_t found = 0;
+      for (const Entry& e : list) found += e.index == i && e.r == samples_[i].r;
+      if (found != 1) return false;
+    }
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      double r = 0;
+      for (const Entry& e : blocks_[b]) {
+        if (!alive_[e.index]) return false;
+        r = std::max(r, e.r);
+      }
+      if (r > block_r_[b]) return false;
+      listed += blocks_[b].size();
+    }
+    return alive == listed;
+  }
+
+  // Pairs of live samples whose disks overlap, with at least one dirty end.
+  void collect_pairs(const std::vector<std::uint8_t>& dirty, std::vector<PairKey>& pairs) {
+    pairs.clear();
+    for (std::uint32_t u = 0; u < samples_.size(); ++u) {
+      if (!alive_[u] || !dirty[u]) continue;
+      const Sample& s = samples_[u];
+      scan(s.x, s.y, s.r, [&](const Entry& e) {
+        const std::uint32_t v = e.index;
+        if (v == u || (dirty[v] && v < u)) return;
+        const double dx = e.x - s.x, dy = e.y - s.y, rr = e.r + s.r;
+        if (dx * dx + dy * dy < rr * rr) pairs.push_back({std::min(u, v), std::max(u, v), 0});
+      });
+    }
+  }
+
+  // --- one pair --------------------------------------------------------------------------------
+
+  // Whether x (relative to the midpoint) may lie in the closed void; tolerant both ways, so
+  // that a point near a border counts as in the void (a corner too many only over-constrains).
+  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
+    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
+        y > dom_y1_ + tolerance_) {
+      return false;
+    }
+    bool in_pair = false;
+    for (const Disk* c : {&dp_, &dq_}) {
+      const double dx = x - c->x, dy = y - c->y;
+      in_pair |= dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance);
+    }
+    if (!in_pair) return false;
+    for (const Disk& k : near_) {
+      const double dx = x - k.x, dy = y - k.y;
+      if (dx * dx + dy * dy < k.r2 * (1 - kInsideTolerance) && k.index != skip_a &&
+          k.index != skip_b) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool add_corner(double x, double y) {
+    for (const Vec& c : corners_) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    corners_.push_back({x, y});
+    box_x0_ = std::min(box_x0_, x);
+    box_x1_ = std::max(box_x1_, x);
+    box_y0_ = std::min(box_y0_, y);
+    box_y1_ = std::max(box_y1_, y);
+    return true;
+  }
+
+  bool add_crossings(const Disk& a, const Disk& b) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 >= (a.r + b.r) * (a.r + b.r) || d2 <= (a.r - b.r) * (a.r - b.r) || d2 == 0) {
+      return true;
+    }
+    const double d = std::sqrt(d2);
+    const double along = (d2 + a.r2 - b.r2) / (2 * d);
+    const double h = std::sqrt(std::max(0.0, a.r2 - along * along));
+    const double ux = ex / d, uy = ey / d;
+    const double bx = a.x + along * ux, by = a.y + along * uy;
+    for (double sign : {1.0, -1.0}) {
+      const double x = bx - sign * h * uy, y = by + sign * h * ux;
+      if (in_void(x, y, a.index, b.index) && !add_corner(x, y)) return false;
+    }
+    return true;
+  }
+
+  bool add_border_corners() {
+    auto side = [&](const Disk& c) {
+      for (double x : {dom_x0_, dom_x1_}) {
+        const double dx = x - c.x, h2 = c.r2 - dx * dx;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double y : {c.y - h, c.y + h}) {
+          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      for (double y : {dom_y0_, dom_y1_}) {
+        const double dy = y - c.y, h2 = c.r2 - dy * dy;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double x : {c.x - h, c.x + h}) {
+          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      return true;
+    };
+    for (double x : {dom_x0_, dom_x1_}) {
+      for (double y : {dom_y0_, dom_y1_}) {
+        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
+      }
+    }
+    if (!side(dp_) || !side(dq_)) return false;
+    for (const Disk& k : near_) {
+      if (!side(k)) return false;
+    }
+    return true;
+  }
+
+  // Every corner of the void; false as soon as two are too far apart. The centres and the
+  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
+  // void's far ends) first, where most pairs are rejected, then everything else.
+  bool find_corners() {
+    for (const Disk* c : {&dp_, &dq_}) {
+      if (in_void(c->x, c->y, kNoIndex, kNoIndex) && !add_corner(c->x, c->y)) return false;
+    }
+    const std::size_t n = near_.size();
+    const double len = std::sqrt(dp_.x * dp_.x + dp_.y * dp_.y);
+    const double ux = len > 0 ? dp_.x / len : 1, uy = len > 0 ? dp_.y / len : 0;
+    auto before = [](const Disk& a, const Disk& b) {
+      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
+    };
+    // The angular neighbours across the axis at both ends, found before sorting (in the sorted
+    // order they are near_[n - 1], near_[0] and the pair around angle 2): the ring pairs tried
+    // first below, where most rejections happen. Trying them here, with the same orientation,
+    // spares the sorts for the pairs they reject, and gives the same corners.
+    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      Disk& k = near_[i];
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+      if (before(k, near_[first])) first = i;
+      if (before(near_[last], k)) last = i;
+      if (k.angle < 2 && (below_pi == n || before(near_[below_pi], k))) below_pi = i;
+      if (k.angle >= 2 && (above_pi == n || before(k, near_[above_pi]))) above_pi = i;
+    }
+    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
+    if (n >= 2) {
+      // The ring pair (n - 1, 0); with two disks the ring holds (0, 1) only.
+      const Disk& a = near_[n == 2 ? first : last];
+      const Disk& b = near_[n == 2 ? last : first];
+      done[0][0] = a.index;
+      done[0][1] = b.index;
+      if (!add_crossings(a, b)) return false;
+    }
+    if (below_pi != n && above_pi != n && n >= 3) {
+      done[1][0] = near_[below_pi].index;
+      done[1][1] = near_[above_pi].index;
+      if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
+    }
+    std::sort(near_.begin(), near_.end(), before);
+    ring_.clear();
+    if (n >= 2) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
+        if (mid >= 4) mid -= 4;
+        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
+        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
+        if (n == 2) break;
+      }
+      std::sort(ring_.begin(), ring_.end());
+      for (const auto& [axis, i] : ring_) {
+        const Disk& a = near_[i];
+        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
+        if ((a.index == done[0][0] && b.index == done[0][1]) ||
+            (a.index == done[1][0] && b.index == done[1][1])) {
+          continue;
+        }
+        if (!add_crossings(a, b)) return false;
+      }
+    }
+    if (!add_crossings(dp_, dq_)) return false;
+    for (const Disk& k : near_) {
+      if (!add_crossings(dp_, k) || !add_crossings(dq_, k)) return false;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
+        if (!add_crossings(near_[i], near_[j])) return false;
+      }
+    }
+    const double ex0 = std::min(dp_.x - dp_.r, dq_.x - dq_.r) - tolerance_;
+    const double ex1 = std::max(dp_.x + dp_.r, dq_.x + dq_.r) + tolerance_;
+    const double ey0 = std::min(dp_.y - dp_.r, dq_.y - dq_.r) - tolerance_;
+    const double ey1 = std::max(dp_.y + dp_.r, dq_.y + dq_.r) + tolerance_;
+    if (ex0 < dom_x0_ || ex1 > dom_x1_ || ey0 < dom_y0_ || ey1 > dom_y1_) {
+      if (!add_border_corners()) return false;
+    }
+    return true;
+  }
+
+  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
+  double judge(double ox, double oy) {
+    if (!domain_.contains(ox, oy)) return 0;
+    const Vec o{ox - origin_.x, oy - origin_.y};
+    {
+      const double px = o.x - dp_.x, py = o.y - dp_.y, qx = o.x - dq_.x, qy = o.y - dq_.y;
+      if (px * px + py * py >= dp_.r2 && qx * qx + qy * qy >= dq_.r2) return 0;
+    }
+    for (const Disk& k : near_) {
+      const double dx = o.x - k.x, dy = o.y - k.y;
+      if (dx * dx + dy * dy < k.r2 * (1 + kConflictMargin)) return 0;
+    }
+    // The corners against the largest radius first: a field look-up only for a likely o.
+    double worst = 0;
+    for (const Vec& c : corners_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      worst = std::max(worst, dx * dx + dy * dy);
+    }
+    if (worst >= reach_limit_) return 0;
+    const double r = field_.radius(ox, oy);
+    const double limit = r * r * (1 - kCoverMargin);
+    if (worst >= limit) return 0;
+    // The farthest point of each circle from o, when it may lie in the void.
+    auto far_ok = [&](const Disk& c) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      const double d2 = dx * dx + dy * dy;
+      if (!(d2 > 1e-24 * c.r2)) return false;
+      const double d = std::sqrt(d2), s = c.r / d;
+      const double f = d + c.r, f2 = f * f;
+      if (f2 <= worst) return true;
+      if (!in_void(c.x + s * dx, c.y + s * dy, c.index, kNoIndex)) return true;
+      worst = f2;
+      return worst < limit;
+    };
+    if (!far_ok(dp_) || !far_ok(dq_)) return 0;
+    for (const Disk& k : near_) {
+      if (!far_ok(k)) return 0;
+    }
+    return limit - worst;
+  }
+
+  bool square_survives(double x0, double y0, double side) const {
+    const double x1 = x0 + side, y1 = y0 + side;
+    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
+    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+    bool in_pair = false;
+    for (const Disk* c : {&dp_, &dq_}) {
+      const double dx = std::max({lx0 - c->x, 0.0, c->x - lx1});
+      const double dy = std::max({ly0 - c->y, 0.0, c->y - ly1});
+      in_pair |= dx * dx + dy * dy < c->r2;
+    }
+    if (!in_pair) return false;
+    for (const Disk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < k.r2) return false;  // inside a neighbour's disk
+    }
+    double far2 = 0;
+    for (const Vec& c : hull_) {
+      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
+      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
+      far2 = std::max(far2, dx * dx + dy * dy);
+    }
+    if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
+    // The same with the largest radius over this square only.
+    // Cheaper bounds from the blocks first, often enough.
+    const double loose = field_bound(x0, y0, x1, y1);
+    if (far2 >= loose * loose) return false;
+    if (far2 < field_low(x0, y0, x1, y1) * field_low(x0, y0, x1, y1)) return true;
+    const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
+                      std::min(y1, domain_.height)};
+    const double rmax = field_.radius_range(clamped).max;
+    return far2 < rmax * rmax;
+  }
+
+  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
+
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
+  // o can be within reach of the extreme corners (it must cover them all).
+  bool resample(Vec& found) {
+    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
+    if (!cut_to_reach(x0, y0, x1, y1, r_max_)) return false;
+    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
+    return quadtree_search(
+        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+        [this](double x, double y, double side) { return square_survives(x, y, side); },
+        [this](double x, double y) { return judge(x, y); }, found);
+  }
+
+  // Tries to replace p and q; `candidates`, when given, holds every live disk that can meet
+  // D_p or D_q (else they are found by a scan).
+  bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty,
+                const std::vector<Entry>* candidates = nullptr) {
+    const Sample& sp = samples_[p];
+    const Sample& sq = samples_[q];
+    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    dp_ = {sp.x - origin_.x, sp.y - origin_.y, sp.r, sp.r * sp.r, kNoIndex - 1, 0};
+    dq_ = {sq.x - origin_.x, sq.y - origin_.y, sq.r, sq.r * sq.r, kNoIndex - 2, 0};
+    dom_x0_ = -origin_.x;
+    dom_y0_ = -origin_.y;
+    dom_x1_ = domain_.width - origin_.x;
+    dom_y1_ = domain_.height - origin_.y;
+    tolerance_ = kInsideTolerance * (sp.r + sq.r);
+    // o lies in D_p ∪ D_q: the field's largest radius there bounds r(o).
+    r_max_ = field_bound(std::min(sp.x - sp.r, sq.x - sq.r), std::min(sp.y - sp.r, sq.y - sq.r),
+                         std::max(sp.x + sp.r, sq.x + sq.r), std::max(sp.y + sp.r, sq.y + sq.r));
+    reach2_ = 4 * r_max_ * r_max_ * (1 - kCoverMargin);
+    reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
+    // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
+    // more than r_i (1 + margin) from any o in D_p ∪ D_q.
+    const double reach =
+        0.5 * std::sqrt((sp.x - sq.x) * (sp.x - sq.x) + (sp.y - sq.y) * (sp.y - sq.y)) +
+        std::max(sp.r, sq.r);
+    // Without branches on the (random) outcome: every entry is written, the count advances
+    // only for the taken ones.
+    std::size_t n = 0;
+    auto take = [&](const Entry& e) {
+      if (n == near_storage_.size()) near_storage_.resize(2 * n + 64);
+      const double x = e.x - origin_.x, y = e.y - origin_.y;
+      const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
+      const double rp = (e.r + sp.r) * (1 + 1e-6), rq = (e.r + sq.r) * (1 + 1e-6);
+      near_storage_[n] = {x, y, e.r, e.r * e.r, e.index, 0};
+      n += ((px * px + py * py < rp * rp) | (qx * qx + qy * qy < rq * rq)) & (e.index != p) &
+           (e.index != q);
+    };
+    if (candidates) {
+      for (const Entry& e : *candidates) take(e);
+    } else {
+      scan(origin_.x, origin_.y, reach, take);
+    }
+    near_ = std::span<Disk>(near_storage_.data(), n);
+    corners_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    if (!find_corners() || corners_.empty()) return false;
+    corner_hull();
+    Vec o{};
+    if (!resample(o)) return false;
+    erase(p);
+    erase(q);
+    alive_[p] = alive_[q] = 0;
+    for (const Disk& k : near_) dirty[k.index] = 1;
+    const double r = field_.radius(o.x, o.y);
+    const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
+    samples_.push_back({o.x, o.y, r});
+    alive_.push_back(1);
+    dirty.push_back(1);
+    insert(index);
+    // A centre the new disk covers may have become redundant.
+    for (const Disk& k : near_) {
+      const double dx = k.x + origin_.x - o.x, dy = k.y + origin_.y - o.y;
+      if (dx * dx + dy * dy < r * r && alive_[k.index] && redundant(k.index)) drop(k.index);
+    }
+    return true;
+  }
+
+  const SizingField& field_;
+  const SiftOptions& options_;
+  Domain domain_;
+  Rng rng_;
+  std::vector<Sample> samples_;
+  std::vector<std::uint8_t> alive_;
+  std::size_t dropped_ = 0;
+  double rmax_ = 0, block_ = 1, inv_block_ = 1;
+  std::size_t columns_ = 0, rows_ = 0;
+  std::vector<std::vector<Entry>> blocks_;
+  std::vector<double> block_r_;
+  // Superblocks of kSuper x kSuper blocks, each with a bound on the radii ever in it.
+  static constexpr std::size_t kSuper = 4;
+  double super_ = 1, inv_super_ = 1;
+  std::size_t scolumns_ = 0, srows_ = 0;
+  std::vector<double> super_r_;
+  std::vector<double> field_max_, field_min_;  // per block
+  std::size_t strip_rows_ = 1;                 // of blocks, for the sweep
+  std::vector<std::uint32_t> visit_, partners_;
+  std::vector<Entry> cands_;
+
+  // An upper bound of the field's radius over the box (global coordinates).
+  double field_bound(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
+    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
+    double r = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::max(r, field_max_[cy * columns_ + cx]);
+    }
+    return r;
+  }
+
+  // A lower bound of the field's radius over the box ∩ domain (global coordinates).
+  double field_low(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
+    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::min(r, field_min_[cy * columns_ + cx]);
+    }
+    return r;
+  }
+
+  // Scratch.
+  std::vector<Vec> poly_, clip_out_;
+  std::vector<double> side_;
+  Vec origin_;
+  Disk dp_{}, dq_{};
+  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
+  double r_max_ = 0, reach2_ = 0, reach_limit_ = 0;
+  std::vector<Disk> near_storage_;
+  std::span<Disk> near_;  // N, in near_storage_
+  std::vector<std::pair<double, std::uint32_t>> ring_;
+  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Square> squares_, children_;
+  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
+};
+
+}  // namespace
+
+bool sift_on_blocks(std::span<const Sample> samples, const SizingField& field,
+                    const SiftOptions& options, std::vector<Sample>& out, SiftStats& stats) {
+  VarSifter blocks(samples, field, options);
+  if (!blocks.build()) return false;
+  out = blocks.run(stats);
+  stats.method = SiftMethod::blocks;
+  return true;
+}
+
+}  // namespace stipple::sift_detail

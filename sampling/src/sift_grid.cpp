@@ -1,0 +1,727 @@
+// Sifting constant-radius samples on a background grid, without a triangulation (sift.cpp
+// picks this path when the field and the input's radii are one constant).
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "huge_page_allocator.hpp"
+#include "sift_common.hpp"
+
+namespace stipple::sift_detail {
+namespace {
+
+// --- constant radius: a grid instead of the triangulation ------------------------------------
+//
+// When every disk has the same radius r (the field is constant and so are the input's radii),
+// sifting needs no triangulation. A background grid of cell side just under r / sqrt(2) holds
+// at most one sample per cell (two points in one cell are closer than r: a conflict), so
+// updating it after a replacement is two stores and a load, and the disks that can bound a
+// pair's void are found by scanning the cells within 2 r of p and q.
+//
+// The void, exactly and for any input. Removing p and q uncovers only points of D_p ∪ D_q, and
+// among those exactly the ones no disk of N = {k : |x_k - x_p| < 2r or |x_k - x_q| < 2r}
+// covers (no other disk reaches D_p ∪ D_q):
+//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
+// Its boundary is made of arcs of the circles of N ∪ {p, q} and of pieces of the rectangle's
+// sides. |x - o| is convex along a side and unimodal along a circle, so its maximum over V is
+// at a corner (a crossing of two circles, of a circle and a side, or a rectangle corner, each
+// in V) or at the farthest point of a circle from o when that point is in V; for every circle
+// of N that point is r + |x_k - o| > r away, so a valid o has none of them in V. With the
+// input conflict-free, p and q themselves lie in V, so V is never empty here.
+// o itself is drawn in D_p ∪ D_q outside every disk of N: no other disk comes within r of it.
+
+class GridSifter {
+ public:
+  GridSifter(detail::HugeVector<Sample>&& samples, double r, Domain domain,
+             const SiftOptions& options)
+      : options_(options),
+        domain_(domain),
+        rng_(options.seed),
+        r_(r),
+        r2_(r * r),
+        samples_(std::move(samples)) {
+    reach2_ = 4 * r2_ * (1 - kCoverMargin);
+    // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
+    // from any o inside D_p ∪ D_q.
+    gather2_ = 4 * r2_ * (1 + 1e-6);
+    cell_ = r / std::sqrt(2.0) * (1 - 1e-9);
+    inv_cell_ = 1 / cell_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
+    rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
+    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
+    // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
+    const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
+    const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
+    // ... and 8 r for the candidates shared by u's partners.
+    const std::size_t shared_side = static_cast<std::size_t>(8.00002 * r * inv_cell_) + 3;
+    near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
+    shared_storage_.resize(shared_side * shared_side);
+    partner_storage_.resize(2 * partner_side * partner_side);
+  }
+
+  // Fills the grid; false when the grid would be too large for the input or two samples share
+  // a cell (a conflict, which the triangulation path handles).
+  bool build() {
+    const double cells = double(columns_) * double(rows_);
+    if (cells > 64.0 * double(samples_.size()) + 4096 || cells >= double(kNoIndex)) return false;
+    grid_.assign(columns_ * rows_, Slot{});
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
+      if (s.index != kNoIndex) return false;
+      s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i), 1, 0};
+    }
+    alive_.reserve(samples_.capacity());
+    alive_.assign(samples_.size(), 1);
+    return true;
+  }
+
+  std::vector<Sample> run(SiftStats& stats) {
+    stats = {};
+    stats.points_in = samples_.size();
+    while (true) {
+      const std::size_t tried = stats.pairs_tried;
+      ++stats.passes;
+      if (options_.order == PairOrder::sweep) {
+        sweep_pass(stats);
+      } else {
+        sorted_pass(stats);
+      }
+      if (stats.pairs_tried == tried) {
+        --stats.passes;
+        break;
+      }
+      for (Slot& slot : grid_) {
+        slot.dirty = slot.next_dirty;
+        slot.next_dirty = 0;
+      }
+    }
+    if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
+    std::vector<Sample> out;
+    out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
+    detail::advise_huge_pages(out.data(), out.capacity() * sizeof(Sample));
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (alive_[i]) out.push_back(samples_[i]);
+    }
+    stats.points_out = out.size();
+    if (options_.progress) options_.progress(1.0);
+    return out;
+  }
+
+ private:
+  // An empty cell lies far away, so that scans test distances without branching on it.
+  // The flags live in the cell too: samples_ is in input order, so a per-sample array costs a
+  // cache miss per look-up.
+  struct Slot {
+    double x = 1e150, y = 1e150;
+    std::uint32_t index = kNoIndex;  // into samples_
+    std::uint8_t dirty = 0;          // to be visited in this pass
+    std::uint8_t next_dirty = 0;     // ... in the next one
+  };
+  struct Disk {  // relative to the pair's midpoint
+    double x, y;
+    std::uint32_t index;  // its cell, which identifies it
+    float angle;
+  };
+
+  std::size_t column_of(double x) const {
+    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_cell_)));
+  }
+  std::size_t row_of(double y) const {
+    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_cell_)));
+  }
+  std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
+
+  // Position of a cell in the sweep: strips of strip_rows_ rows bottom to top, each swept
+  // column by column from left to right, each column bottom to top.
+  std::uint64_t sweep_key(double x, double y) const {
+    const std::size_t cx = column_of(x), cy = row_of(y);
+    const std::size_t strip = cy / strip_rows_;
+    return (std::uint64_t(strip) * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
+  }
+
+  bool grid_valid() const {
+    std::size_t alive = 0, occupied = 0;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (!alive_[i]) continue;
+      ++alive;
+      const Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
+      if (s.index != i || s.x != samples_[i].x || s.y != samples_[i].y) return false;
+    }
+    for (const Slot& s : grid_) occupied += s.index != kNoIndex;
+    return alive == occupied;
+  }
+
+  // The partners v of u that can possibly be replaced with it (|u - v| < 2 r: both centres
+  // lie in the void), for which `take(v)` holds, in grid order.
+  template <class Take>
+  void partners(std::uint32_t u, double ux, double uy, Take&& take) {
+    const double reach = 2 * r_;
+    const std::size_t cx0 = column_of(ux - reach), cx1 = column_of(ux + reach);
+    const std::size_t cy0 = row_of(uy - reach), cy1 = row_of(uy + reach);
+    Slot* out = partner_storage_.data();
+    std::size_t n = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        const double dx = s.x - ux, dy = s.y - uy;
+        out[n] = s;
+        n += (dx * dx + dy * dy < reach2_) & (s.index != u);
+      }
+    }
+    around_ = std::span<const Slot>(out, n);
+    Slot* taken = out + n;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (take(out[i])) taken[kept++] = out[i];
+    }
+    partners_ = std::span<const Slot>(taken, kept);
+  }
+
+  // A rejection of (u, v) from around_ (the samples within 2 r of u) alone, before the full
+  // gather: the crossing of the two circles angularly next to the ray from u away from v, if
+  // it lies in D_u and no other disk covers it, is a point of the void (every disk that could
+  // cover a point of D_u is within 2 r of u), and so is v's centre; too far apart, no disk
+  // covers both. Rejects about half of the pairs.
+  bool far_end_rejects(const Slot& u, const Slot& v) const {
+    const double ax = u.x - v.x, ay = u.y - v.y;
+    std::size_t first = around_.size(), last = around_.size();
+    float first_angle = 5, last_angle = -1;
+    for (std::size_t i = 0; i < around_.size(); ++i) {
+      const Slot& w = around_[i];
+      if (w.index == v.index) continue;
+      const double x = w.x - u.x, y = w.y - u.y;
+      const float angle = static_cast<float>(diamond_angle(x * ax + y * ay, y * ax - x * ay));
+      if (angle < first_angle) first_angle = angle, first = i;
+      if (angle > last_angle) last_angle = angle, last = i;
+    }
+    if (first == around_.size() || first == last) return false;
+    const Slot& a = around_[first];
+    const Slot& b = around_[last];
+    const double ex = b.x - a.x, ey = b.y - a.y, d2 = ex * ex + ey * ey;
+    if (d2 >= 4 * r2_ || d2 == 0) return false;
+    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
+    const double mx = 0.5 * (a.x + b.x) - u.x, my = 0.5 * (a.y + b.y) - u.y;
+    const double inner = r2_ * (1 - kInsideTolerance);
+    for (double sign : {1.0, -1.0}) {
+      const double x = mx - sign * h * ey, y = my + sign * h * ex;  // relative to u
+      if (x * x + y * y > r2_) continue;
+      const double gx = x + u.x, gy = y + u.y;
+      if (!domain_.contains(gx, gy)) continue;
+      const double vx = gx - v.x, vy = gy - v.y;
+      if (vx * vx + vy * vy < reach2_) continue;
+      bool covered = false;
+      for (const Slot& w : around_) {
+        if (w.index == v.index || w.index == a.index || w.index == b.index) continue;
+        const double dx = gx - w.x, dy = gy - w.y;
+        covered |= dx * dx + dy * dy < inner;
+      }
+      if (!covered) return true;
+    }
+    return false;
+  }
+
+  void report(double fraction, const SiftStats& stats) {
+    if (!options_.progress) return;
+    const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
+    reported_ = std::max(reported_, std::min(0.99, f));
+    options_.progress(reported_);
+  }
+
+  void count(Outcome outcome, SiftStats& stats) {
+    ++stats.pairs_tried;
+    if (outcome == Outcome::replaced) ++stats.pairs_replaced;
+  }
+
+  // One sweep: every dirty sample in sweep order, with its partners that are clean or come
+  // later in the sweep (a pair of two dirty samples is tried once, from the first).
+  void sweep_pass(SiftStats& stats) {
+    const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
+    std::size_t visited = 0;
+    for (std::size_t strip = 0; strip < strips; ++strip) {
+      const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        for (std::size_t cy = y0; cy < y1; ++cy) {
+          const Slot su = grid_[cy * columns_ + cx];
+          const std::uint32_t u = su.index;
+          if (u == kNoIndex || !su.dirty) continue;
+          if (options_.progress && (++visited & 4095) == 0) {
+            report(double(cy * columns_ + cx) / double(grid_.size()), stats);
+          }
+          const std::uint64_t key = sweep_key(su.x, su.y);
+          partners(u, su.x, su.y,
+                   [&](const Slot& v) { return !v.dirty || sweep_key(v.x, v.y) > key; });
+          // Only a replacement changes the grid, and it removes u: the partners stay valid,
+          // and so do the candidates of N, gathered once for all of u's partners.
+          bool gathered = false;
+          for (const Slot& v : partners_) {
+            if (far_end_rejects(su, v)) {
+              ++stats.pairs_tried;
+              continue;
+            }
+            if (!gathered) {
+              gather_shared(su);
+              gathered = true;
+            }
+            const Outcome outcome = try_pair(su, v, true);
+            count(outcome, stats);
+            if (outcome != Outcome::kept) break;
+          }
+        }
+      }
+    }
+  }
+
+  // The other orders: all pairs with a dirty end, sorted, then tried.
+  void sorted_pass(SiftStats& stats) {
+    pairs_.clear();
+    for (std::uint32_t u = 0; u < samples_.size(); ++u) {
+      if (!alive_[u] || !grid_[cell_of(samples_[u].x, samples_[u].y)].dirty) continue;
+      partners(u, samples_[u].x, samples_[u].y,
+               [&](const Slot& v) { return !v.dirty || u < v.index; });
+      for (const Slot& s : partners_) {
+        pairs_.push_back({std::min(u, s.index), std::max(u, s.index), 0});
+      }
+    }
+    auto by_key = [](const PairKey& a, const PairKey& b) {
+      if (a.key != b.key) return a.key < b.key;
+      if (a.u != b.u) return a.u < b.u;
+      return a.v < b.v;
+    };
+    if (options_.order == PairOrder::shortest_first) {
+      for (PairKey& p : pairs_) {
+        const double dx = samples_[p.u].x - samples_[p.v].x;
+        const double dy = samples_[p.u].y - samples_[p.v].y;
+        p.key = dx * dx + dy * dy;
+      }
+      std::sort(pairs_.begin(), pairs_.end(), by_key);
+    } else {
+      std::sort(pairs_.begin(), pairs_.end(), by_key);
+      Rng shuffle = Rng::derive(options_.seed, 1000 + stats.passes);
+      for (std::size_t i = pairs_.size(); i > 1; --i) {
+        std::swap(pairs_[i - 1], pairs_[shuffle.below(i)]);
+      }
+    }
+    for (std::size_t i = 0; i < pairs_.size(); ++i) {
+      const PairKey& pair = pairs_[i];
+      if (options_.progress && (i & 4095) == 0) report(double(i) / double(pairs_.size()), stats);
+      if (!alive_[pair.u] || !alive_[pair.v]) continue;
+      const Sample& a = samples_[pair.u];
+      const Sample& b = samples_[pair.v];
+      count(try_pair({a.x, a.y, pair.u}, {b.x, b.y, pair.v}), stats);
+    }
+  }
+
+  // --- one pair --------------------------------------------------------------------------------
+
+  // Whether x (relative to the midpoint) may lie in the closed void: in the domain, in the
+  // closed D_p ∪ D_q and not strictly inside a disk of N other than skip_a, skip_b. Tolerant
+  // both ways, so that a point near a border counts as in the void: a corner too many only
+  // over-constrains o.
+  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
+    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
+        y > dom_y1_ + tolerance_) {
+      return false;
+    }
+    const double outer = r2_ * (1 + kInsideTolerance);
+    const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;  // q = -p
+    // One branch per test (`&`, not `&&`): the outcomes are random.
+    if ((px * px + py * py > outer) & (qx * qx + qy * qy > outer)) return false;
+    const double inner = r2_ * (1 - kInsideTolerance);
+    for (const Disk& k : near_) {
+      const double dx = x - k.x, dy = y - k.y;
+      if ((dx * dx + dy * dy < inner) & (k.index != skip_a) & (k.index != skip_b)) return false;
+    }
+    return true;
+  }
+
+  // See GridSifter's add_corner twin in Sifter: false when two points of the void are too far
+  // apart for one disk; p's and q's centres are in the void too and checked against.
+  bool add_corner(double x, double y) {
+    for (const Vec& c : corners_) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
+      const double dx = c.x - x, dy = c.y - y;
+      if (dx * dx + dy * dy >= reach2_) return false;
+    }
+    corners_.push_back({x, y});
+    box_x0_ = std::min(box_x0_, x);
+    box_x1_ = std::max(box_x1_, x);
+    box_y0_ = std::min(box_y0_, y);
+    box_y1_ = std::max(box_y1_, y);
+    return true;
+  }
+
+  // The crossings of two circles of radius r centred at a and b that lie in the void.
+  bool add_crossings(const Vec& a, const Vec& b, std::uint32_t ia, std::uint32_t ib) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 >= 4 * r2_ || d2 == 0) return true;
+    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));  // half chord / d
+    const double mx = a.x + 0.5 * ex, my = a.y + 0.5 * ey;
+    if (in_void(mx - h * ey, my + h * ex, ia, ib) && !add_corner(mx - h * ey, my + h * ex)) {
+      return false;
+    }
+    if (in_void(mx + h * ey, my - h * ex, ia, ib) && !add_corner(mx + h * ey, my - h * ex)) {
+      return false;
+    }
+    return true;
+  }
+
+  // The crossings of circle c with the rectangle's sides, and the rectangle's corners, that
+  // lie in the void.
+  bool add_border_corners() {
+    auto side = [&](const Vec& c, std::uint32_t index) {
+      for (double x : {dom_x0_, dom_x1_}) {
+        const double dx = x - c.x, h2 = r2_ - dx * dx;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double y : {c.y - h, c.y + h}) {
+          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      for (double y : {dom_y0_, dom_y1_}) {
+        const double dy = y - c.y, h2 = r2_ - dy * dy;
+        if (h2 < 0) continue;
+        const double h = std::sqrt(h2);
+        for (double x : {c.x - h, c.x + h}) {
+          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
+        }
+      }
+      return true;
+    };
+    for (double x : {dom_x0_, dom_x1_}) {
+      for (double y : {dom_y0_, dom_y1_}) {
+        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
+      }
+    }
+    if (!side(p_, kNoIndex) || !side(Vec{-p_.x, -p_.y}, kNoIndex)) return false;
+    for (const Disk& k : near_) {
+      if (!side(Vec{k.x, k.y}, k.index)) return false;
+    }
+    return true;
+  }
+
+  // Every corner of the void (see above); false as soon as two are too far apart. First the
+  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
+  // void's far ends, where about 9 in 10 pairs are rejected), then everything else.
+  bool find_corners() {
+    const std::size_t n = near_.size();
+    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
+    const double ux = p_.x / len, uy = p_.y / len;
+    // The pairs of angular neighbours across the axis, at both ends, before any sorting: they
+    // reject about 6 in 10 pairs.
+    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      Disk& k = near_[i];
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+      if (k.angle < near_[first].angle) first = i;
+      if (k.angle > near_[last].angle) last = i;
+      if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
+      if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
+    }
+    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
+    if (n >= 2) {
+      done[0][0] = near_[last].index;
+      done[0][1] = near_[first].index;
+      if (!add_crossings({near_[last].x, near_[last].y}, {near_[first].x, near_[first].y},
+                         near_[last].index, near_[first].index)) {
+        return false;
+      }
+    }
+    if (below_pi != n && above_pi != n && n >= 3) {
+      done[1][0] = near_[below_pi].index;
+      done[1][1] = near_[above_pi].index;
+      if (!add_crossings({near_[below_pi].x, near_[below_pi].y},
+                         {near_[above_pi].x, near_[above_pi].y}, near_[below_pi].index,
+                         near_[above_pi].index)) {
+        return false;
+      }
+    }
+    std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
+      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
+    });
+    ring_.clear();
+    if (n >= 2) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = i + 1 == n ? 0 : i + 1;
+        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
+        if (mid >= 4) mid -= 4;
+        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
+        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
+        if (n == 2) break;
+      }
+      std::sort(ring_.begin(), ring_.end());
+      for (const auto& [axis, i] : ring_) {
+        const Disk& a = near_[i];
+        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
+        if ((a.index == done[0][0] && b.index == done[0][1]) ||
+            (a.index == done[1][0] && b.index == done[1][1])) {
+          continue;
+        }
+        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index)) return false;
+      }
+    }
+    const Vec q{-p_.x, -p_.y};
+    if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
+    for (const Disk& k : near_) {
+      if (!add_crossings(p_, {k.x, k.y}, k.index, kNoIndex) ||
+          !add_crossings(q, {k.x, k.y}, k.index, kNoIndex)) {
+        return false;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
+        if (!add_crossings({near_[i].x, near_[i].y}, {near_[j].x, near_[j].y}, near_[i].index,
+                           near_[j].index)) {
+          return false;
+        }
+      }
+    }
+    const double extent = len + r_ + tolerance_;
+    if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
+      if (!add_border_corners()) return false;
+    }
+    return true;
+  }
+
+  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
+  double judge(double ox, double oy) {
+    if (!domain_.contains(ox, oy)) return 0;
+    const Vec o{ox - origin_.x, oy - origin_.y};
+    {
+      const double px = o.x - p_.x, py = o.y - p_.y, qx = o.x + p_.x, qy = o.y + p_.y;
+      if (px * px + py * py >= r2_ && qx * qx + qy * qy >= r2_) return 0;
+    }
+    const double apart = r2_ * (1 + kConflictMargin);
+    for (const Disk& k : near_) {
+      const double dx = o.x - k.x, dy = o.y - k.y;
+      if (dx * dx + dy * dy < apart) return 0;
+    }
+    const double limit = r2_ * (1 - kCoverMargin);
+    double worst = 0;
+    for (const Vec& c : corners_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      worst = std::max(worst, dx * dx + dy * dy);
+      if (worst >= limit) return 0;
+    }
+    // The farthest point of each circle from o is more than r away: none may be in the void.
+    auto far_in_void = [&](double cx, double cy, std::uint32_t index) {
+      const double dx = cx - o.x, dy = cy - o.y;
+      const double d2 = dx * dx + dy * dy;
+      if (!(d2 > 1e-24 * r2_)) return true;
+      const double s = r_ / std::sqrt(d2);
+      return in_void(cx + s * dx, cy + s * dy, index, kNoIndex);
+    };
+    if (far_in_void(p_.x, p_.y, kNoIndex) || far_in_void(-p_.x, -p_.y, kNoIndex)) return 0;
+    for (const Disk& k : near_) {
+      if (far_in_void(k.x, k.y, k.index)) return 0;
+    }
+    return limit - worst;
+  }
+
+  bool square_survives(double x0, double y0, double side) const {
+    const double x1 = x0 + side, y1 = y0 + side;
+    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
+    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+    for (const Disk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
+    }
+    for (const Vec& c : hull_) {
+      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
+      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
+      if (dx * dx + dy * dy >= r2_) return false;  // no disk from here reaches this corner
+    }
+    return true;
+  }
+
+  // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
+  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
+
+  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
+  // o can be within reach of the extreme corners (it must cover them all).
+  bool resample(Vec& found) {
+    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
+    if (!cut_to_reach(x0, y0, x1, y1, r_)) return false;
+    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
+    return quadtree_search(
+        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+        [this](double x, double y, double side) { return square_survives(x, y, side); },
+        [this](double x, double y) { return judge(x, y); }, found);
+  }
+
+  // The occupied cells within 4 r of u (a little more), into shared_: every disk within 2 r
+  // of u or of a partner of u (which is within 2 r of u).
+  void gather_shared(const Slot& u) {
+    Disk* out = shared_storage_.data();
+    std::size_t n = 0;
+    const double reach = 4 * r_ * (1 + 2e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+    const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
+      const double dy = std::max({0.0, row_y0 - u.y, u.y - row_y1});
+      if (dy >= reach) continue;
+      const double w = std::sqrt(reach2 - dy * dy) + slack;
+      const std::size_t cx0 = column_of(u.x - w), cx1 = column_of(u.x + w);
+      const Slot* row = &grid_[cy * columns_];
+      // Branch-free: about a third of the cells are occupied, at random.
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        out[n] = {s.x, s.y, static_cast<std::uint32_t>(cy * columns_ + cx), 0};
+        n += s.index != kNoIndex;
+      }
+    }
+    shared_ = std::span<const Disk>(out, n);
+  }
+
+  // `shared`: take N from shared_ (gather_shared of sp) instead of scanning the grid.
+  Outcome try_pair(const Slot sp, const Slot sq, bool shared = false) {
+    const std::uint32_t p = sp.index, q = sq.index;
+    const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
+    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    p_ = {sp.x - origin_.x, sp.y - origin_.y};  // q is at -p_
+    dom_x0_ = -origin_.x;
+    dom_y0_ = -origin_.y;
+    dom_x1_ = domain_.width - origin_.x;
+    dom_y1_ = domain_.height - origin_.y;
+    tolerance_ = kInsideTolerance * r_;
+    // N, and a conflict check of p and q on the way (the void argument needs their centres
+    // uncovered).
+    // Branch-free: about a third of the cells are occupied, at random.
+    bool conflict = false;
+    if (shared) {
+      Disk* out = near_storage_.data();
+      std::size_t n = 0;
+      for (const Disk& c : shared_) {
+        const double x = c.x - origin_.x, y = c.y - origin_.y;
+        const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+        const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+        const bool take =
+            ((dp < gather2_) | (dq < gather2_)) & (c.index != cell_p) & (c.index != cell_q);
+        out[n] = {x, y, c.index, 0};
+        n += take;
+        conflict |= take & ((dp < r2_) | (dq < r2_));
+      }
+      near_ = std::span<Disk>(out, n);
+    } else {
+      const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+      const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
+      const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
+      Disk* out = near_storage_.data();
+      std::size_t n = 0;
+      for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+        // Only the columns of this row that the two disks of radius 2 r reach (the box of
+        // both has half again as many cells).
+        const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Slot* c : {&sp, &sq}) {
+          const double dy = std::max({0.0, row_y0 - c->y, c->y - row_y1});
+          if (dy >= reach) continue;
+          const double w = std::sqrt(reach2 - dy * dy) + slack;
+          lo = std::min(lo, c->x - w);
+          hi = std::max(hi, c->x + w);
+        }
+        if (!(lo <= hi)) continue;
+        const std::size_t cx0 = column_of(lo), cx1 = column_of(hi);
+        const Slot* row = &grid_[cy * columns_];
+        for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+          const Slot& s = row[cx];
+          const std::size_t cell = cy * columns_ + cx;
+          const double x = s.x - origin_.x, y = s.y - origin_.y;
+          const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+          const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+          const bool take =
+              ((dp < gather2_) | (dq < gather2_)) & (cell != cell_p) & (cell != cell_q);
+          out[n] = {x, y, static_cast<std::uint32_t>(cell), 0};
+          n += take;
+          conflict |= take & ((dp < r2_) | (dq < r2_));
+        }
+      }
+      near_ = std::span<Disk>(out, n);
+    }
+    if (conflict) return Outcome::kept;
+    corners_.clear();
+    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
+    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
+    // The centres are in the void: the corners' box holds them too.
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
+      box_x0_ = std::min(box_x0_, c.x);
+      box_x1_ = std::max(box_x1_, c.x);
+      box_y0_ = std::min(box_y0_, c.y);
+      box_y1_ = std::max(box_y1_, c.y);
+    }
+    if (!find_corners()) return Outcome::kept;
+    corners_.push_back(p_);
+    corners_.push_back({-p_.x, -p_.y});
+    corner_hull();
+    Vec o{};
+    if (!resample(o)) return Outcome::kept;
+    // The new point's cell is empty once p and q are gone (o is more than r from the others).
+    const std::size_t cell = cell_of(o.x, o.y);
+    const std::uint32_t there = grid_[cell].index;
+    if (there != kNoIndex && there != p && there != q) return Outcome::kept;
+    grid_[cell_p] = Slot{};
+    grid_[cell_q] = Slot{};
+    alive_[p] = alive_[q] = 0;
+    for (const Disk& k : near_) grid_[k.index].next_dirty = 1;
+    const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
+    samples_.push_back({o.x, o.y, r_});
+    grid_[cell] = {o.x, o.y, index, 1, 1};
+    alive_.push_back(1);
+    return Outcome::replaced;
+  }
+
+  const SiftOptions& options_;
+  Domain domain_;
+  Rng rng_;
+  double r_, r2_, reach2_ = 0, gather2_ = 0;
+  double cell_ = 0, inv_cell_ = 0;
+  std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
+  // The grid is scanned a few rows at a time, 40 kB apart at a million points: in huge pages,
+  // a scan misses the TLB far less, and filling them faults once per 2 MiB.
+  detail::HugeVector<Sample> samples_;
+  detail::HugeVector<Slot> grid_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<Slot> partner_storage_;
+  std::span<const Slot> around_, partners_;
+  std::vector<PairKey> pairs_;
+  double reported_ = 0;
+
+  // Scratch of one pair.
+  Vec origin_, p_;
+  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
+  std::vector<Disk> near_storage_;
+  std::span<Disk> near_;  // N, in near_storage_
+  std::vector<Disk> shared_storage_;
+  std::span<const Disk> shared_;  // gather_shared: absolute coordinates, index = cell
+  std::vector<std::pair<double, std::uint32_t>> ring_;
+  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Square> squares_, children_;
+  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
+};
+
+}  // namespace
+
+bool sift_on_grid(std::span<const Sample> samples, double r, Domain domain,
+                  const SiftOptions& options, std::vector<Sample>& out, SiftStats& stats) {
+  // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+  detail::HugeVector<Sample> copy;
+  copy.reserve(samples.size() + samples.size() / 2 + 1);
+  copy.assign(samples.begin(), samples.end());
+  GridSifter grid(std::move(copy), r, domain, options);
+  if (!grid.build()) return false;
+  out = grid.run(stats);
+  stats.method = SiftMethod::grid;
+  return true;
+}
+
+}  // namespace stipple::sift_detail
