@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <thread>
 #include <vector>
@@ -126,12 +127,26 @@ int run_render(RenderArgs& args) {
     formats.push_back(format);
   }
   // The outputs are independent files from one drawing: written side by side, one thread a
-  // core. Each writer is deterministic, so the bytes do not depend on the thread count; the
-  // first failure in the order of the -o options is the one reported.
+  // core, the slowest kinds first (PDF, then rasters, then SVG, a stream of text), so that the
+  // last to finish is a short one. Each writer is deterministic, so the bytes do not depend on
+  // the thread count; the first failure in the order of the -o options is the one reported.
   std::vector<std::exception_ptr> failures(args.outputs.size());
+  std::vector<std::size_t> by_cost(args.outputs.size());
+  std::iota(by_cost.begin(), by_cost.end(), std::size_t(0));
+  auto cost_rank = [&](std::size_t i) {
+    switch (formats[i]) {
+      case renderer::OutputFormat::pdf: return 0;
+      case renderer::OutputFormat::raster: return 1;
+      case renderer::OutputFormat::svg: return 2;
+    }
+    return 3;
+  };
+  std::stable_sort(by_cost.begin(), by_cost.end(),
+                   [&](std::size_t a, std::size_t b) { return cost_rank(a) < cost_rank(b); });
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t i; (i = next++) < args.outputs.size();) {
+    for (std::size_t k; (k = next++) < args.outputs.size();) {
+      const std::size_t i = by_cost[k];
       try {
         write_atomically(args.outputs[i], [&](const fs::path& temporary) {
           renderer::write_drawing(result.drawing, result.page, temporary, formats[i], result.svg);

@@ -142,9 +142,11 @@ void fill_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t>
   }
 }
 
-// Round dots as PDF draws them most compactly: a zero-length stroke with round caps, which
-// PDF paints as a filled circle of the line width (ISO 32000-1, 8.5.3.2). "x y m x y l" is a
-// sixth of the path of a four-Bezier circle, so Cairo writes and compresses a sixth as much.
+// Round dots as PDF draws them most compactly: a degenerate subpath, a single point closed,
+// stroked with round caps, which PDF paints as a filled circle of the line width (ISO 32000-1,
+// 8.5.3.2). Cairo writes a move and a close as "x y m h": two numbers a dot, a twelfth of the
+// path of a four-Bezier circle and half of a zero-length segment "x y m x y l", so Cairo
+// formats and compresses that much less.
 // A stroke has one width, so this pays only for runs of equal radii (dots sized by density
 // spacing alone); dots whose radius few others share are filled circles as before.
 void add_round_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
@@ -169,7 +171,7 @@ void add_round_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::si
         for (std::size_t j = i; j < std::min(end, i + kDotsPerPath); ++j) {
           const Dot& d = drawing.dots[order[j]];
           cairo_move_to(cr, d.x, d.y);
-          cairo_line_to(cr, d.x, d.y);
+          cairo_close_path(cr);
         }
         cairo_stroke(cr);
       }

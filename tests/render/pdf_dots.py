@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Counts the dots in a PDF's content streams, after inflating them, and prints the count. A dot
-is a closed subpath (Cairo closes each filled circle or square with `h`) or a zero-length
-subpath `x y m x y l`, which a stroke with round caps paints as a disk."""
+is a closed subpath: Cairo closes each filled circle or square with `h`, and a round dot drawn as
+a stroke with round caps is a single point closed, `x y m h`. A zero-length subpath
+`x y m x y l` (how other writers draw stroked dots) counts too."""
 import re
 import sys
 import zlib
