@@ -135,9 +135,12 @@ int run_render(RenderArgs& args) {
   std::iota(by_cost.begin(), by_cost.end(), std::size_t(0));
   auto cost_rank = [&](std::size_t i) {
     switch (formats[i]) {
-      case renderer::OutputFormat::pdf: return 0;
-      case renderer::OutputFormat::raster: return 1;
-      case renderer::OutputFormat::svg: return 2;
+      case renderer::OutputFormat::pdf:
+        return 0;
+      case renderer::OutputFormat::raster:
+        return 1;
+      case renderer::OutputFormat::svg:
+        return 2;
     }
     return 3;
   };
@@ -158,8 +161,8 @@ int run_render(RenderArgs& args) {
   };
   const std::size_t threads = std::min<std::size_t>(
       args.outputs.size(),
-      std::max<std::size_t>(1, tbb::global_control::active_value(
-                                   tbb::global_control::max_allowed_parallelism)));
+      std::max<std::size_t>(
+          1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   {
     std::vector<std::jthread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
