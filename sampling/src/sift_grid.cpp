@@ -61,6 +61,18 @@ class GridSifter {
     near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
     shared_storage_.resize(shared_side * shared_side);
     partner_storage_.resize(2 * partner_side * partner_side);
+    partner_cells_.resize(partner_side * partner_side);
+    for (Neighbours* nb : {&nb_u_, &nb_v_}) {
+      nb->x.resize(partner_side * partner_side);
+      nb->y.resize(partner_side * partner_side);
+    }
+    pair_i_.resize(partner_side * partner_side * partner_side * partner_side / 2 + 1);
+    pair_j_.resize(pair_i_.size());
+    cand_x_.resize(2 * pair_i_.size());
+    cand_y_.resize(2 * pair_i_.size());
+    pc_cache_.resize(16 * 64);
+    inv_r_ = 1 / r;
+    pc_reach2_ = 4 * r2_ * (1 + 1e-6);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
@@ -135,14 +147,6 @@ class GridSifter {
   }
   std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
 
-  // Position of a cell in the sweep: strips of strip_rows_ rows bottom to top, each swept
-  // column by column from left to right, each column bottom to top.
-  std::uint64_t sweep_key(double x, double y) const {
-    const std::size_t cx = column_of(x), cy = row_of(y);
-    const std::size_t strip = cy / strip_rows_;
-    return (std::uint64_t(strip) * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
-  }
-
   bool grid_valid() const {
     std::size_t alive = 0, occupied = 0;
     for (std::size_t i = 0; i < samples_.size(); ++i) {
@@ -173,7 +177,6 @@ class GridSifter {
         n += (dx * dx + dy * dy < reach2_) & (s.index != u);
       }
     }
-    around_ = std::span<const Slot>(out, n);
     Slot* taken = out + n;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -182,45 +185,246 @@ class GridSifter {
     partners_ = std::span<const Slot>(taken, kept);
   }
 
-  // A rejection of (u, v) from around_ (the samples within 2 r of u) alone, before the full
-  // gather: the crossing of the two circles angularly next to the ray from u away from v, if
-  // it lies in D_u and no other disk covers it, is a point of the void (every disk that could
-  // cover a point of D_u is within 2 r of u), and so is v's centre; too far apart, no disk
-  // covers both. Rejects about half of the pairs.
-  bool far_end_rejects(const Slot& u, const Slot& v) const {
-    const double ax = u.x - v.x, ay = u.y - v.y;
-    std::size_t first = around_.size(), last = around_.size();
-    float first_angle = 5, last_angle = -1;
-    for (std::size_t i = 0; i < around_.size(); ++i) {
-      const Slot& w = around_[i];
-      if (w.index == v.index) continue;
-      const double x = w.x - u.x, y = w.y - u.y;
-      const float angle = static_cast<float>(diamond_angle(x * ax + y * ay, y * ax - x * ay));
-      if (angle < first_angle) first_angle = angle, first = i;
-      if (angle > last_angle) last_angle = angle, last = i;
-    }
-    if (first == around_.size() || first == last) return false;
-    const Slot& a = around_[first];
-    const Slot& b = around_[last];
-    const double ex = b.x - a.x, ey = b.y - a.y, d2 = ex * ex + ey * ey;
-    if (d2 >= 4 * r2_ || d2 == 0) return false;
-    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
-    const double mx = 0.5 * (a.x + b.x) - u.x, my = 0.5 * (a.y + b.y) - u.y;
-    const double inner = r2_ * (1 - kInsideTolerance);
-    for (double sign : {1.0, -1.0}) {
-      const double x = mx - sign * h * ey, y = my + sign * h * ex;  // relative to u
-      if (x * x + y * y > r2_) continue;
-      const double gx = x + u.x, gy = y + u.y;
-      if (!domain_.contains(gx, gy)) continue;
-      const double vx = gx - v.x, vy = gy - v.y;
-      if (vx * vx + vy * vy < reach2_) continue;
-      bool covered = false;
-      for (const Slot& w : around_) {
-        if (w.index == v.index || w.index == a.index || w.index == b.index) continue;
-        const double dx = gx - w.x, dy = gy - w.y;
-        covered |= dx * dx + dy * dy < inner;
+  // The sweep's partners of u (in cell (ucx, ucy)): those within 2 r, clean or later in the
+  // sweep (strips of strip_rows_ rows bottom to top, each swept column by column from left to
+  // right, each column bottom to top), in grid order, into partners_ (with their cells in
+  // partner_cells_); and u's neighbours within 2 r (1 + 1e-6), relative and in units of r, into
+  // nb_u_.
+  void sweep_partners(const Slot& u, std::size_t ucx, std::size_t ucy) {
+    const double reach = 2 * r_ * (1 + 2e-6);
+    const std::size_t cx0 = column_of(u.x - reach), cx1 = column_of(u.x + reach);
+    const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
+    const std::size_t strip0 = ucy / strip_rows_ * strip_rows_, strip1 = strip0 + strip_rows_;
+    Slot* out = partner_storage_.data();
+    std::uint32_t* cells = partner_cells_.data();
+    double* nx = nb_u_.x.data();
+    double* ny = nb_u_.y.data();
+    std::size_t n = 0, m = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      // Later in the sweep: a later strip, or the same strip and a later column, or the same
+      // column and a later row: iff cx + 1 > after.
+      const std::size_t after = cy >= strip1  ? 0
+                                : cy < strip0 ? columns_ + 1
+                                : cy > ucy    ? ucx
+                                              : ucx + 1;
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        const double dx = s.x - u.x, dy = s.y - u.y, d2 = dx * dx + dy * dy;
+        const bool other = s.index != u.index;
+        out[n] = s;
+        cells[n] = static_cast<std::uint32_t>(cy * columns_ + cx);
+        n += (d2 < reach2_) & other & (!s.dirty | (cx + 1 > after));
+        nx[m] = dx * inv_r_;
+        ny[m] = dy * inv_r_;
+        m += (d2 < pc_reach2_) & other;
       }
-      if (!covered) return true;
+    }
+    nb_u_.count = m;
+    partners_ = std::span<const Slot>(out, n);
+  }
+
+  // --- private corners ---------------------------------------------------------------------
+  //
+  // A crossing of two circles of w's neighbours that lies in D_w, in the domain, and strictly
+  // inside no other disk is covered by w alone: it lies in the void of every pair (w, v), and
+  // the full path finds it among that void's corners (both circles are in N, or one is v's).
+  // Two of these points of a pair's void, or one and the other centre, 2 r apart reject the
+  // pair as the full path would (at its corners, before it draws a random number), so the
+  // output stays the same. They reject about 19 pairs in 20, from a few per sample, cached for
+  // the samples the sweep is passing (16 columns of the strip). The tolerances are stricter
+  // than in_void's, and nearly tangent circles, whose crossings are ill-conditioned, are left
+  // out. (Crossings with w's own circle are never private in a maximal sample: the others
+  // cover that circle.)
+  static constexpr int kMaxPrivate = 12;
+  // 2 r, in units of r, with room for the rounding of the corners' floats.
+  static constexpr float kApart = 4 * (1 + 1e-5f);
+  struct PrivateCorners {
+    std::uint32_t cell = kNoIndex;  // whose corners these are; kNoIndex: none cached
+    std::uint16_t count = 0;
+    // All of them (up to kMaxPrivate), or what was left of them after a replacement nearby
+    // (those still private: a subset, so still sound, but perhaps too few to reject).
+    std::uint16_t complete = 0;
+    float x[kMaxPrivate], y[kMaxPrivate];  // relative to the sample, in units of r
+  };
+  struct Neighbours {  // a sample's neighbours within 2 r (1 + 1e-6), relative, in units of r
+    std::vector<double> x, y;
+    std::size_t count = 0;
+  };
+
+  // The private corners of the sample at (wx, wy), from its neighbours.
+  void compute_private(double wx, double wy, const Neighbours& nb, PrivateCorners& e) {
+    const std::size_t n = nb.count;
+    const double* nx = nb.x.data();
+    const double* ny = nb.y.data();
+    // Uncovered: |x - k|^2 >= r^2 (1 + 1e-8) for every k but the two circles through x (for
+    // which it is r^2 up to rounding, below the bound): at most two under it.
+    constexpr double kClear = 1 + 1e-8;
+    constexpr double kInside = 1 - 1e-6;  // a crossing well inside D_w
+    constexpr double kTangent = 4 * (1 - 1e-6);
+    // Branch-free throughout: the outcomes are random. The pairs of circles that cross ...
+    std::uint16_t* pi = pair_i_.data();
+    std::uint16_t* pj = pair_j_.data();
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
+        pi[pairs] = static_cast<std::uint16_t>(i);
+        pj[pairs] = static_cast<std::uint16_t>(j);
+        pairs += (d2 < kTangent) & (d2 >= 0.25);
+      }
+    }
+    // ... their crossings well inside D_w ...
+    double* cx = cand_x_.data();
+    double* cy = cand_y_.data();
+    std::size_t cands = 0;
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const std::size_t i = pi[k], j = pj[k];
+      const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
+      const double h = std::sqrt(1 / d2 - 0.25);
+      const double mx = nx[i] + 0.5 * ex, my = ny[i] + 0.5 * ey;
+      const double x0 = mx - h * ey, y0 = my + h * ex;
+      const double x1 = mx + h * ey, y1 = my - h * ex;
+      cx[cands] = x0;
+      cy[cands] = y0;
+      cands += x0 * x0 + y0 * y0 <= kInside;
+      cx[cands] = x1;
+      cy[cands] = y1;
+      cands += x1 * x1 + y1 * y1 <= kInside;
+    }
+    // ... that no other disk covers, in the domain.
+    std::uint16_t count = 0;
+    for (std::size_t k = 0; k < cands && count < kMaxPrivate; ++k) {
+      const double x = cx[k], y = cy[k];
+      int under = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double dx = x - nx[i], dy = y - ny[i];
+        under += dx * dx + dy * dy < kClear;
+      }
+      if (under > 2 || !domain_.contains(wx + x * r_, wy + y * r_)) continue;
+      e.x[count] = static_cast<float>(x);
+      e.y[count] = static_cast<float>(y);
+      ++count;
+    }
+    e.count = count;
+    e.complete = 1;
+  }
+
+  std::size_t pc_slot(std::size_t cx, std::size_t cy) const { return ((cx & 15) << 6) | (cy & 63); }
+
+  // The neighbours of w (which is not in the grid's empty cells) into nb.
+  void gather_neighbours(const Slot& w, Neighbours& nb) {
+    const double reach = 2 * r_ * (1 + 1e-6);
+    const std::size_t cx0 = column_of(w.x - reach), cx1 = column_of(w.x + reach);
+    const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
+    double* nx = nb.x.data();
+    double* ny = nb.y.data();
+    std::size_t m = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const Slot* row = &grid_[cy * columns_];
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        const Slot& s = row[cx];
+        const double dx = s.x - w.x, dy = s.y - w.y, d2 = dx * dx + dy * dy;
+        nx[m] = dx * inv_r_;
+        ny[m] = dy * inv_r_;
+        m += (d2 < pc_reach2_) & (s.index != w.index);
+      }
+    }
+    nb.count = m;
+  }
+
+  // After the replacement of a and b by c: forgets the private corners of a's and b's cells,
+  // and keeps of every sample's within 2 r of one of them those still private (not on a's or
+  // b's circle, not covered by c).
+  void update_private(const Vec& a, const Vec& b, const Vec& c) {
+    for (const Vec& gone : {a, b}) {
+      const std::size_t cx = column_of(gone.x), cy = row_of(gone.y);
+      PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
+      if (e.cell == cy * columns_ + cx) e.cell = kNoIndex;
+    }
+    const double reach = 2 * r_ * (1 + 1e-5), reach2 = reach * reach;
+    const std::size_t cx0 = column_of(std::min({a.x, b.x, c.x}) - reach);
+    const std::size_t cx1 = column_of(std::max({a.x, b.x, c.x}) + reach);
+    const std::size_t cy0 = row_of(std::min({a.y, b.y, c.y}) - reach);
+    const std::size_t cy1 = row_of(std::max({a.y, b.y, c.y}) + reach);
+    constexpr float kNear = 1 + 1e-4f;  // on or inside a circle, with room for the floats
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
+        if (e.cell != cy * columns_ + cx) continue;
+        const Slot& w = grid_[e.cell];
+        const Vec rel[3] = {{(a.x - w.x) * inv_r_, (a.y - w.y) * inv_r_},
+                            {(b.x - w.x) * inv_r_, (b.y - w.y) * inv_r_},
+                            {(c.x - w.x) * inv_r_, (c.y - w.y) * inv_r_}};
+        bool near = false;
+        for (const Vec& q : rel) near |= q.x * q.x + q.y * q.y < reach2 * inv_r_ * inv_r_;
+        if (!near) continue;
+        std::uint16_t kept = 0;
+        for (std::uint16_t i = 0; i < e.count; ++i) {
+          bool off = true;
+          for (const Vec& q : rel) {
+            const float dx = e.x[i] - static_cast<float>(q.x);
+            const float dy = e.y[i] - static_cast<float>(q.y);
+            off &= dx * dx + dy * dy >= kNear;
+          }
+          e.x[kept] = e.x[i];
+          e.y[kept] = e.y[i];
+          kept += off;
+        }
+        e.count = kept;
+        e.complete = 0;
+      }
+    }
+  }
+
+  // Whether one of u's private corners is 2 r from v's centre.
+  bool far_from_centre(const Slot& u, const PrivateCorners& pu, const Slot& v) const {
+    const float dx = static_cast<float>((v.x - u.x) * inv_r_);
+    const float dy = static_cast<float>((v.y - u.y) * inv_r_);
+    bool far = false;
+    for (std::uint32_t i = 0; i < pu.count; ++i) {
+      const float x = pu.x[i] - dx, y = pu.y[i] - dy;
+      far |= x * x + y * y >= kApart;
+    }
+    return far;
+  }
+
+  // Whether a private corner of u and one of v are 2 r apart.
+  bool corners_apart(const Slot& u, const PrivateCorners& pu, const Slot& v,
+                     const PrivateCorners& pv) const {
+    const float dx = static_cast<float>((v.x - u.x) * inv_r_);
+    const float dy = static_cast<float>((v.y - u.y) * inv_r_);
+    bool far = false;
+    for (std::uint32_t i = 0; i < pu.count; ++i) {
+      const float ox = dx - pu.x[i], oy = dy - pu.y[i];
+      for (std::uint32_t j = 0; j < pv.count; ++j) {
+        const float x = ox + pv.x[j], y = oy + pv.y[j];
+        far |= x * x + y * y >= kApart;
+      }
+    }
+    return far;
+  }
+
+  // Whether the private corners reject (u, v), u's in pu_ (from the cache entry eu, with its
+  // neighbours in nb_u_), v's in cell vcell: computed, or completed, only when needed.
+  bool private_rejects(const Slot& u, PrivateCorners& eu, const Slot& v, std::uint32_t vcell) {
+    if (far_from_centre(u, pu_, v)) return true;
+    PrivateCorners* ev = &pc_cache_[pc_slot(vcell % columns_, vcell / columns_)];
+    if (ev->cell != vcell) {
+      gather_neighbours(v, nb_v_);
+      ev->cell = vcell;
+      compute_private(v.x, v.y, nb_v_, *ev);
+    }
+    if (far_from_centre(v, *ev, u) || corners_apart(u, pu_, v, *ev)) return true;
+    if (!pu_.complete) {
+      compute_private(u.x, u.y, nb_u_, pu_);
+      if (eu.cell == pu_.cell) eu = pu_;
+      if (far_from_centre(u, pu_, v) || corners_apart(u, pu_, v, *ev)) return true;
+    }
+    if (!ev->complete) {
+      gather_neighbours(v, nb_v_);
+      compute_private(v.x, v.y, nb_v_, *ev);
+      if (far_from_centre(v, *ev, u) || corners_apart(u, pu_, v, *ev)) return true;
     }
     return false;
   }
@@ -252,14 +456,21 @@ class GridSifter {
           if (options_.progress && (++visited & 4095) == 0) {
             report(double(cy * columns_ + cx) / double(grid_.size()), stats);
           }
-          const std::uint64_t key = sweep_key(su.x, su.y);
-          partners(u, su.x, su.y,
-                   [&](const Slot& v) { return !v.dirty || sweep_key(v.x, v.y) > key; });
+          sweep_partners(su, cx, cy);
+          if (partners_.empty()) continue;
+          const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
+          PrivateCorners& eu = pc_cache_[pc_slot(cx, cy)];
+          if (eu.cell != ucell) {
+            eu.cell = ucell;
+            compute_private(su.x, su.y, nb_u_, eu);
+          }
+          pu_ = eu;
           // Only a replacement changes the grid, and it removes u: the partners stay valid,
           // and so do the candidates of N, gathered once for all of u's partners.
           bool gathered = false;
-          for (const Slot& v : partners_) {
-            if (far_end_rejects(su, v)) {
+          for (std::size_t i = 0; i < partners_.size(); ++i) {
+            const Slot& v = partners_[i];
+            if (private_rejects(su, eu, v, partner_cells_[i])) {
               ++stats.pairs_tried;
               continue;
             }
@@ -269,6 +480,10 @@ class GridSifter {
             }
             const Outcome outcome = try_pair(su, v, true);
             count(outcome, stats);
+            if (outcome == Outcome::replaced) {
+              const Sample& o = samples_.back();
+              update_private({su.x, su.y}, {v.x, v.y}, {o.x, o.y});
+            }
             if (outcome != Outcome::kept) break;
           }
         }
@@ -692,7 +907,14 @@ class GridSifter {
   detail::HugeVector<Slot> grid_;
   std::vector<std::uint8_t> alive_;
   std::vector<Slot> partner_storage_;
-  std::span<const Slot> around_, partners_;
+  std::span<const Slot> partners_;
+  std::vector<std::uint32_t> partner_cells_;
+  double inv_r_ = 0, pc_reach2_ = 0;
+  Neighbours nb_u_, nb_v_;  // u's (sweep_partners) and a partner's (gather_neighbours)
+  std::vector<std::uint16_t> pair_i_, pair_j_;  // compute_private's scratch
+  std::vector<double> cand_x_, cand_y_;
+  std::vector<PrivateCorners> pc_cache_;
+  PrivateCorners pu_;
   std::vector<PairKey> pairs_;
   double reported_ = 0;
 
