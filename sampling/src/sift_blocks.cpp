@@ -1,17 +1,48 @@
 // Sifting samples of any radii on per-block sample lists, without a triangulation (sift.cpp
 // picks this path when the radii span at most a factor of 64).
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "sift_common.hpp"
 
 namespace stipple::sift_detail {
 namespace {
+
+struct BlockEntry {
+  double x, y, r;
+  std::uint32_t index;
+};
+
+// What the sweep's regions share (see VarSifter::sweep_passes): the samples with their flags,
+// the block lists and the radius bounds.
+struct BlockState {
+  std::vector<Sample> samples;
+  std::vector<std::uint8_t> alive;
+  std::vector<std::uint8_t> now, next;  // dirty in this pass, in the next one
+  std::vector<std::uint32_t> deferred;  // 0, or 1 + the order of a deferred visit (this pass)
+  std::vector<double> static_super;     // superblock bounds for the whole pass (regions)
+  std::vector<std::vector<BlockEntry>> blocks;
+  std::vector<double> block_r, super_r, field_max, field_min;
+};
+
+// Superblock bounds are read across regions (another region may be raising one): relaxed
+// atomic accesses, whose values only ever prune (see scan_inside).
+double load_relaxed(const double& x) {
+  return std::atomic_ref<double>(const_cast<double&>(x)).load(std::memory_order_relaxed);
+}
+void store_relaxed(double& x, double v) {
+  std::atomic_ref<double>(x).store(v, std::memory_order_relaxed);
+}
 
 // --- variable radii: blocks of sample lists instead of the triangulation ---------------------
 //
@@ -64,6 +95,7 @@ class VarSifter {
     inv_block_ = 1 / block_;
     columns_ = static_cast<std::size_t>(domain_.width * inv_block_) + 1;
     rows_ = static_cast<std::size_t>(domain_.height * inv_block_) + 1;
+    hi_ = rows_;
     blocks_.assign(columns_ * rows_, {});
     block_r_.assign(columns_ * rows_, 0);
     super_ = kSuper * block_;
@@ -120,83 +152,344 @@ class VarSifter {
   // come later (a pair of two dirty samples in one block: from the smaller index). The pair's
   // neighbours are filtered from one scan per u, shared by all of u's partners (only a
   // replacement changes the blocks, and it removes u).
+  //
+  // Regions. A large input is cut at seams (rows of blocks, chosen from the input alone, never
+  // from the number of threads) into horizontal regions, each swept as above by a copy of
+  // this sifter on its own thread, with random numbers of its own and new samples numbered in
+  // a range of its own. A region touches only its own blocks: a sample whose scans (its
+  // partners', its candidates', the redundancy checks of the candidates) would read a block
+  // of another region, or could depend on the radius bound of another region's superblock,
+  // is deferred instead (scan_inside), and the deferred samples are then visited one after
+  // the other, region by region. So the regions never race, and every pass gives the same
+  // output whatever the threads and however they are scheduled. Pairs of a pass are tried
+  // once: from the region's sweep order, deferred samples after all of their region's
+  // others, in the order they were deferred.
   std::size_t sweep_position(double x, double y) const {
-    const std::size_t cx = column_of(x), cy = row_of(y), strip = cy / strip_rows_;
+    const std::size_t cx = column_of(x), cy = row_of(y) - lo_, strip = cy / strip_rows_;
     return (strip * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
   }
 
   void sweep_passes(SiftStats& stats) {
     strip_rows_ = std::max<std::size_t>(
         1, static_cast<std::size_t>(std::ceil(kSweepStrip * field_.global_range().max / block_)));
-    std::vector<std::uint8_t> now(samples_.size(), 1), next;
-    double reported = 0;
-    std::size_t visited = 0;
+    BlockState& st = *state_;
+    st.now.assign(samples_.size(), 1);
+    st.deferred.assign(samples_.size(), 0);
     while (true) {
-      next.assign(samples_.size(), 0);
+      st.next.assign(samples_.size(), 0);
       const std::size_t tried = stats.pairs_tried;
       ++stats.passes;
-      const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
-      for (std::size_t strip = 0; strip < strips; ++strip) {
-        const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
-        for (std::size_t cx = 0; cx < columns_; ++cx) {
-          for (std::size_t cy = y0; cy < y1; ++cy) {
-            const std::vector<Entry>& list = blocks_[cy * columns_ + cx];
-            if (list.empty()) continue;
-            visit_.clear();
-            for (const Entry& e : list) visit_.push_back(e.index);
-            const std::size_t position = (strip * columns_ + cx) * strip_rows_ + (cy - y0);
-            for (const std::uint32_t u : visit_) {
-              if (!alive_[u] || !now[u]) continue;
-              if (options_.progress && (++visited & 4095) == 0) {
-                const double fraction = double(cy * columns_ + cx) / double(blocks_.size());
-                const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
-                reported = std::max(reported, std::min(0.99, f));
-                options_.progress(reported);
-              }
-              const Sample su = samples_[u];
-              partners_.clear();
-              double reach = su.r;  // N holds the disks meeting D_u too
-              scan(su.x, su.y, su.r, [&](const Entry& e) {
-                const std::uint32_t v = e.index;
-                if (v == u) return;
-                const double dx = e.x - su.x, dy = e.y - su.y, rr = e.r + su.r;
-                const double d2 = dx * dx + dy * dy;
-                if (d2 >= rr * rr) return;
-                if (now[v]) {
-                  const std::size_t pv = sweep_position(e.x, e.y);
-                  if (pv < position || (pv == position && v < u)) return;
-                }
-                partners_.push_back(v);
-                reach = std::max(reach, std::sqrt(d2) + e.r);
-              });
-              if (partners_.empty()) continue;
-              // Every disk meeting D_u or D_v lies within reach + its radius of u
-              // (reach >= r_u, and >= |u - v| + r_v for every partner v).
-              cands_.clear();
-              reach *= 1 + 1e-6;
-              scan(su.x, su.y, reach, [&](const Entry& e) {
-                const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + 1e-6);
-                if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
-              });
-              for (const std::uint32_t v : partners_) {
-                ++stats.pairs_tried;
-                if (try_pair(u, v, next, &cands_)) {
-                  ++stats.pairs_replaced;
-                  now.resize(samples_.size(), 1);
-                  break;
-                }
-              }
-            }
-          }
-        }
+      const std::vector<std::size_t> seams = choose_seams();
+      stats.regions = std::max(stats.regions, seams.size() + 1);
+      if (seams.empty()) {
+        sweep_rows(stats);
+      } else {
+        sweep_regions(seams, stats);
       }
       if (stats.pairs_tried == tried) {
         --stats.passes;
         break;
       }
-      now.swap(next);
-      now.resize(samples_.size(), 0);
+      st.now.swap(st.next);
+      st.now.resize(samples_.size(), 0);
+      st.deferred.assign(samples_.size(), 0);
     }
+  }
+
+  // The seams (rows of blocks, multiples of kSuper, increasing) that cut the sweep into
+  // regions of about equal numbers of samples, each moved within a few superblock rows to
+  // where the radii are smallest (fewer deferred samples); none for a small input.
+  std::vector<std::size_t> choose_seams() const {
+    std::vector<std::size_t> per_row(rows_, 0);
+    std::vector<double> row_r(rows_, 0);
+    std::size_t total = 0;
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        const std::size_t b = cy * columns_ + cx;
+        per_row[cy] += blocks_[b].size();
+        row_r[cy] = std::max({row_r[cy], field_max_[b], block_r_[b]});
+      }
+      total += per_row[cy];
+    }
+    std::size_t k = 1;
+    while (k < kMaxRegions && total / (2 * k) >= kMinRegionSamples) k *= 2;
+    // A region must be taller than the reach of the scans checked near its seams.
+    const double reach = 6 * rmax_ + 2 * super_ + 2 * block_;
+    while (k > 1 && double(rows_) * block_ / double(k) < reach) k /= 2;
+    if (k == 1) return {};
+    std::vector<std::size_t> below(rows_ + 1, 0);  // samples in the rows below each row
+    for (std::size_t cy = 0; cy < rows_; ++cy) below[cy + 1] = below[cy] + per_row[cy];
+    const std::size_t span = std::max<std::size_t>(
+        kSuper, (rows_ / (8 * k)) / kSuper * kSuper);  // how far a seam may move
+    const std::size_t look = 2 * kSuper;               // rows each side whose radii count
+    std::vector<std::size_t> seams;
+    for (std::size_t j = 1; j < k; ++j) {
+      const std::size_t target = total * j / k;
+      std::size_t at =
+          std::size_t(std::lower_bound(below.begin(), below.end(), target) - below.begin());
+      at = std::min(rows_, (at + kSuper / 2) / kSuper * kSuper);
+      std::size_t best = at;
+      double best_r = std::numeric_limits<double>::infinity();
+      const std::size_t from = at > span ? at - span : 0;
+      for (std::size_t c = from; c <= std::min(rows_, at + span); c += kSuper) {
+        double r = 0;
+        for (std::size_t cy = c > look ? c - look : 0; cy < std::min(rows_, c + look); ++cy) {
+          r = std::max(r, row_r[cy]);
+        }
+        const std::size_t off = c > at ? c - at : at - c,
+                          best_off = best > at ? best - at : at - best;
+        if (r < best_r || (r == best_r && off < best_off)) best_r = r, best = c;
+      }
+      const std::size_t previous = seams.empty() ? 0 : seams.back();
+      if (best >= previous + 2 * kSuper && best + 2 * kSuper <= rows_) seams.push_back(best);
+    }
+    return seams;
+  }
+
+  // Pass `stats.passes` over the regions between `seams`, then over their deferred samples.
+  void sweep_regions(const std::vector<std::size_t>& seams, SiftStats& stats) {
+    BlockState& st = *state_;
+    const std::size_t k = seams.size() + 1;
+    std::vector<std::size_t> lo(k, 0), hi(k, rows_);
+    for (std::size_t j = 0; j + 1 < k; ++j) hi[j] = lo[j + 1] = seams[j];
+    // Each superblock's bound for the whole pass: its samples' radii and the field's.
+    st.static_super.assign(super_r_.size(), 0);
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        double& s = st.static_super[(cy / kSuper) * scolumns_ + cx / kSuper];
+        s = std::max(s, field_max_[cy * columns_ + cx]);
+      }
+    }
+    for (std::size_t i = 0; i < super_r_.size(); ++i) {
+      st.static_super[i] = std::max(st.static_super[i], super_r_[i]);
+    }
+    // New samples: a range of indices a region. A replacement removes two samples of the
+    // region and adds one, so a region makes fewer than it has samples.
+    std::vector<std::uint32_t> base(k), cap(k, 1);
+    for (std::size_t j = 0; j < k; ++j) {
+      for (std::size_t b = lo[j] * columns_; b < hi[j] * columns_; ++b) {
+        cap[j] += static_cast<std::uint32_t>(blocks_[b].size());
+      }
+    }
+    std::size_t size = samples_.size();
+    for (std::size_t j = 0; j < k; ++j) {
+      base[j] = static_cast<std::uint32_t>(size);
+      size += cap[j];
+    }
+    if (size >= kNoIndex) throw std::length_error("sift: too many samples");
+    samples_.resize(size);
+    alive_.resize(size, 0);
+    st.now.resize(size, 1);
+    st.next.resize(size, 0);
+    st.deferred.resize(size, 0);
+    std::vector<VarSifter> regions;
+    regions.reserve(k);
+    std::vector<SiftStats> region_stats(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      VarSifter& r = regions.emplace_back(*this);
+      r.lo_ = lo[j];
+      r.hi_ = hi[j];
+      r.guarded_ = true;
+      r.report_ = j == 0;
+      r.slot_next_ = base[j];
+      r.slot_end_ = base[j] + cap[j];
+      r.rng_ = Rng::derive(options_.seed, (std::uint64_t(stats.passes) << 8) + j);
+      r.dropped_ = 0;
+      r.deferred_list_.clear();
+      region_stats[j].passes = stats.passes;
+    }
+    tbb::parallel_for(std::size_t(0), k,
+                      [&](std::size_t j) { regions[j].sweep_rows(region_stats[j]); });
+    reported_ = std::max(reported_, regions[0].reported_);
+    // The regions' new samples, moved next to each other in region order.
+    std::uint32_t to = base[0];
+    std::uint32_t order = 0;
+    for (std::size_t j = 0; j < k; ++j) {
+      stats.pairs_tried += region_stats[j].pairs_tried;
+      stats.pairs_replaced += region_stats[j].pairs_replaced;
+      dropped_ += regions[j].dropped_;
+      const std::uint32_t used = regions[j].slot_next_ - base[j];
+      for (std::uint32_t i = 0; i < used; ++i) move_sample(base[j] + i, to + i);
+      for (std::uint32_t& u : regions[j].deferred_list_) {
+        if (u >= base[j] && u < base[j] + cap[j]) u = u - base[j] + to;
+        st.deferred[u] = ++order;
+      }
+      to += used;
+    }
+    samples_.resize(to);
+    alive_.resize(to);
+    st.now.resize(to);
+    st.next.resize(to);
+    st.deferred.resize(to);
+    // The deferred samples, with every block in reach.
+    for (std::size_t j = 0; j < k; ++j) {
+      for (const std::uint32_t u : regions[j].deferred_list_) {
+        if (alive_[u] && st.now[u]) visit(u, 0, stats);
+      }
+    }
+  }
+
+  // Moves new sample `from` to index `to` (<= from) with its flags and its block entry.
+  void move_sample(std::uint32_t from, std::uint32_t to) {
+    if (from == to) return;
+    BlockState& st = *state_;
+    samples_[to] = samples_[from];
+    alive_[to] = alive_[from];
+    st.now[to] = st.now[from];
+    st.next[to] = st.next[from];
+    st.deferred[to] = st.deferred[from];
+    alive_[from] = 0;
+    if (!alive_[to]) return;
+    for (Entry& e : blocks_[block_of(samples_[to].x, samples_[to].y)]) {
+      if (e.index == from) e.index = to;
+    }
+  }
+
+  // One sweep of the rows [lo_, hi_) of blocks.
+  void sweep_rows(SiftStats& stats) {
+    const std::vector<std::uint8_t>& now = state_->now;
+    const std::size_t strips = (hi_ - lo_ + strip_rows_ - 1) / strip_rows_;
+    const double blocks = double((hi_ - lo_) * columns_);
+    for (std::size_t strip = 0; strip < strips; ++strip) {
+      const std::size_t y0 = lo_ + strip * strip_rows_, y1 = std::min(hi_, y0 + strip_rows_);
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        for (std::size_t cy = y0; cy < y1; ++cy) {
+          const std::vector<Entry>& list = blocks_[cy * columns_ + cx];
+          if (list.empty()) continue;
+          visit_.clear();
+          for (const Entry& e : list) visit_.push_back(e.index);
+          const std::size_t position = (strip * columns_ + cx) * strip_rows_ + (cy - y0);
+          for (const std::uint32_t u : visit_) {
+            if (!alive_[u] || !now[u]) continue;
+            if (report_ && options_.progress && (++visited_ & 4095) == 0) {
+              const double fraction = double((cy - lo_) * columns_ + cx) / blocks;
+              const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
+              reported_ = std::max(reported_, std::min(0.99, f));
+              options_.progress(reported_);
+            }
+            visit(u, position, stats);
+          }
+        }
+      }
+    }
+  }
+
+  void defer(std::uint32_t u) {
+    state_->deferred[u] = 1;
+    deferred_list_.push_back(u);
+  }
+
+  // Whether y is within reach of a scan from a sample near a seam of this region (then its
+  // scans are checked with scan_inside).
+  bool near_seam(double y) const {
+    const double reach = 6 * rmax_ * (1 + 1e-5) + 2 * super_ + 2 * block_;
+    return (lo_ > 0 && y - double(lo_) * block_ < reach) ||
+           (hi_ < rows_ && double(hi_) * block_ - y < reach);
+  }
+
+  // Tries the dirty sample u (at sweep `position`) with its partners.
+  void visit(std::uint32_t u, std::size_t position, SiftStats& stats) {
+    BlockState& st = *state_;
+    const Sample su = samples_[u];
+    const bool check = guarded_ && near_seam(su.y);
+    if (check && !scan_inside(su.x, su.y, su.r)) return defer(u);
+    const std::uint32_t rank = st.deferred[u];
+    partners_.clear();
+    double reach = su.r;  // N holds the disks meeting D_u too
+    scan(su.x, su.y, su.r, [&](const Entry& e) {
+      const std::uint32_t v = e.index;
+      if (v == u) return;
+      const double dx = e.x - su.x, dy = e.y - su.y, rr = e.r + su.r;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= rr * rr) return;
+      if (st.now[v]) {  // visited before u in this pass: the pair was tried then
+        if (rank != 0) {
+          if (st.deferred[v] == 0 || st.deferred[v] < rank) return;
+        } else if (st.deferred[v] == 0) {
+          const std::size_t pv = sweep_position(e.x, e.y);
+          if (pv < position || (pv == position && v < u)) return;
+        }
+      }
+      partners_.push_back(v);
+      reach = std::max(reach, std::sqrt(d2) + e.r);
+    });
+    if (partners_.empty()) return;
+    // Every disk meeting D_u or D_v lies within reach + its radius of u
+    // (reach >= r_u, and >= |u - v| + r_v for every partner v).
+    reach *= 1 + 1e-6;
+    if (check && !scan_inside(su.x, su.y, reach)) return defer(u);
+    cands_.clear();
+    scan(su.x, su.y, reach, [&](const Entry& e) {
+      const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + 1e-6);
+      if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
+    });
+    if (check) {  // a replacement checks the candidates its disk covers for redundancy
+      for (const Entry& e : cands_) {
+        if (!scan_inside(e.x, e.y, e.r)) return defer(u);
+      }
+    }
+    for (const std::uint32_t v : partners_) {
+      ++stats.pairs_tried;
+      if (try_pair(u, v, st.next, &cands_)) {
+        ++stats.pairs_replaced;
+        break;
+      }
+    }
+  }
+
+  // Whether scan(x, y, reach) reads only blocks of the rows [lo_, hi_), and no superblock
+  // outside them can widen its window even at the bound it may reach in this pass.
+  bool scan_inside(double x, double y, double reach) const {
+    const std::size_t slo = lo_ / kSuper, shi = (hi_ + kSuper - 1) / kSuper;
+    const std::vector<double>& fixed = state_->static_super;
+    double local = 0;
+    const double far = reach + rmax_;
+    const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
+    const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
+    const std::size_t ax0 = static_cast<std::size_t>(sx0),
+                      ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
+    const std::size_t ay0 = static_cast<std::size_t>(sy0),
+                      ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
+    for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
+      const bool outside = sy < slo || sy >= shi;
+      const double by0 = double(sy) * super_, by1 = by0 + super_;
+      const double dy = std::max({0.0, by0 - y, y - by1});
+      for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
+        const std::size_t i = sy * scolumns_ + sx;
+        const double r = outside ? fixed[i] : load_relaxed(super_r_[i]);
+        if (r <= local) continue;
+        const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
+        const double dx = std::max({0.0, bx0 - x, x - bx1});
+        const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
+        if (dx * dx + dy * dy < limit * limit) {
+          if (outside) return false;
+          local = r;
+        }
+      }
+    }
+    const double window = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
+    return row_of(y - window) >= lo_ && row_of(y + window) < hi_;
+  }
+
+  // A new sample: in this region's range of indices, or appended.
+  std::uint32_t add_sample(const Sample& s, std::vector<std::uint8_t>& dirty) {
+    if (slot_next_ < slot_end_) {
+      const std::uint32_t i = slot_next_++;
+      samples_[i] = s;
+      alive_[i] = 1;
+      dirty[i] = 1;  // and now[i] is 1 already
+      return i;
+    }
+    if (guarded_) throw std::logic_error("sift: a region made more samples than it had");
+    const std::uint32_t i = static_cast<std::uint32_t>(samples_.size());
+    samples_.push_back(s);
+    alive_.push_back(1);
+    dirty.push_back(1);
+    if (&dirty == &state_->next) {  // a sweep: dirty in this pass too
+      state_->now.push_back(1);
+      state_->deferred.push_back(0);
+    }
+    return i;
   }
 
   void sorted_passes(SiftStats& stats) {
@@ -226,10 +519,7 @@ class VarSifter {
     }
   }
 
-  struct Entry {
-    double x, y, r;
-    std::uint32_t index;
-  };
+  using Entry = BlockEntry;
   struct Disk {  // relative to the pair's midpoint
     double x, y, r, r2;
     std::uint32_t index;
@@ -251,7 +541,7 @@ class VarSifter {
     block_r_[b] = std::max(block_r_[b], s.r);
     // A bound only ever raised: erasing leaves it valid.
     double& sr = super_r_[(row_of(s.y) / kSuper) * scolumns_ + column_of(s.x) / kSuper];
-    sr = std::max(sr, s.r);
+    if (s.r > load_relaxed(sr)) store_relaxed(sr, s.r);
   }
 
   void erase(std::uint32_t i) {
@@ -295,7 +585,7 @@ class VarSifter {
         const double by0 = double(sy) * super_, by1 = by0 + super_;
         const double dy = std::max({0.0, by0 - y, y - by1});
         for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
-          const double r = super_r_[sy * scolumns_ + sx];
+          const double r = load_relaxed(super_r_[sy * scolumns_ + sx]);
           if (r <= local) continue;
           const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
           const double dx = std::max({0.0, bx0 - x, x - bx1});
@@ -721,10 +1011,7 @@ class VarSifter {
     alive_[p] = alive_[q] = 0;
     for (const Disk& k : near_) dirty[k.index] = 1;
     const double r = field_.radius(o.x, o.y);
-    const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
-    samples_.push_back({o.x, o.y, r});
-    alive_.push_back(1);
-    dirty.push_back(1);
+    const std::uint32_t index = add_sample({o.x, o.y, r}, dirty);
     insert(index);
     // A centre the new disk covers may have become redundant.
     for (const Disk& k : near_) {
@@ -738,20 +1025,34 @@ class VarSifter {
   const SiftOptions& options_;
   Domain domain_;
   Rng rng_;
-  std::vector<Sample> samples_;
-  std::vector<std::uint8_t> alive_;
+  // Shared by the copies that sweep the regions: a copy binds these references to the same
+  // state and has scratch, random numbers and counters of its own.
+  std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();
+  std::vector<Sample>& samples_ = state_->samples;
+  std::vector<std::uint8_t>& alive_ = state_->alive;
   std::size_t dropped_ = 0;
   double rmax_ = 0, block_ = 1, inv_block_ = 1;
   std::size_t columns_ = 0, rows_ = 0;
-  std::vector<std::vector<Entry>> blocks_;
-  std::vector<double> block_r_;
+  std::vector<std::vector<Entry>>& blocks_ = state_->blocks;
+  std::vector<double>& block_r_ = state_->block_r;
   // Superblocks of kSuper x kSuper blocks, each with a bound on the radii ever in it.
   static constexpr std::size_t kSuper = 4;
   double super_ = 1, inv_super_ = 1;
   std::size_t scolumns_ = 0, srows_ = 0;
-  std::vector<double> super_r_;
-  std::vector<double> field_max_, field_min_;  // per block
-  std::size_t strip_rows_ = 1;                 // of blocks, for the sweep
+  std::vector<double>& super_r_ = state_->super_r;
+  std::vector<double>& field_max_ = state_->field_max;  // per block
+  std::vector<double>& field_min_ = state_->field_min;
+  std::size_t strip_rows_ = 1;  // of blocks, for the sweep
+  // The rows of blocks this copy sweeps, whether its scans are confined to them, whether it
+  // reports progress, its range of new indices, its deferred samples (sweep_regions).
+  std::size_t lo_ = 0, hi_ = 0;
+  bool guarded_ = false, report_ = true;
+  std::uint32_t slot_next_ = 0, slot_end_ = 0;
+  std::vector<std::uint32_t> deferred_list_;
+  std::size_t visited_ = 0;
+  double reported_ = 0;
+  static constexpr std::size_t kMaxRegions = 8;
+  static constexpr std::size_t kMinRegionSamples = 16384;
   std::vector<std::uint32_t> visit_, partners_;
   std::vector<Entry> cands_;
 

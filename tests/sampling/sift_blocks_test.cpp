@@ -3,8 +3,11 @@
 // input whose radius range is too wide for one block size falls back to the triangulation.
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "sampling_fixtures.hpp"
@@ -163,6 +166,45 @@ TEST(SiftBlocks, SameInputSameOutput) {
     EXPECT_EQ(a[i].x, b[i].x);
     EXPECT_EQ(a[i].y, b[i].y);
     EXPECT_EQ(a[i].r, b[i].r);
+  }
+}
+
+// A large input is swept as regions side by side (sift_blocks.cpp): the seams come from the
+// input alone, so every thread count gives the same bytes, and the samples on both sides of
+// a seam still pass the exact checks.
+TEST(SiftBlocks, RegionsGiveTheSameOutputWhateverTheThreadCount) {
+  const int width = 640, height = 480;
+  std::vector<float> radii(std::size_t(width) * height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double wave = std::sin(x / 41.0) * std::cos(y / 23.0);
+      radii[std::size_t(y) * width + x] = float(1.2 + 2.5 * wave * wave);
+    }
+  }
+  const GridSizing field(width, height, 1, 1, radii);
+  for (std::uint64_t seed : {1u, 2u}) {
+    MpsOptions mps;
+    mps.seed = seed;
+    const std::vector<Sample> in = maximal_poisson_disk_sample(field, mps);
+    SiftOptions options;
+    options.seed = seed;
+    options.validate_triangulation = true;
+    SiftStats stats;
+    std::vector<Sample> one;
+    {
+      tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+      one = sift(in, field, options, &stats);
+    }
+    EXPECT_EQ(stats.method, SiftMethod::blocks);
+    EXPECT_GE(stats.regions, 2u) << in.size() << " samples";
+    expect_valid(in, one, field.domain(), stats);
+    for (std::size_t n : {2, 3}) {
+      tbb::global_control threads(tbb::global_control::max_allowed_parallelism, n);
+      const std::vector<Sample> many = sift(in, field, options);
+      ASSERT_EQ(many.size(), one.size()) << n << " threads, seed " << seed;
+      EXPECT_EQ(std::memcmp(many.data(), one.data(), one.size() * sizeof(Sample)), 0)
+          << n << " threads, seed " << seed;
+    }
   }
 }
 

@@ -57,6 +57,7 @@ struct SiftStats {
   std::size_t hidden_dropped = 0;  // redundant samples (empty power cell) dropped outright
   std::size_t pairs_removed = 0;   // pairs whose void was empty: removed, nothing inserted
   std::size_t passes = 0;
+  std::size_t regions = 1;           // most regions a pass of the block path swept side by side
   bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
   SiftMethod method = SiftMethod::triangulation;
 };
@@ -66,7 +67,8 @@ struct SiftStats {
 /// grid (no triangulation; about 160 bytes per point); otherwise, when the radii (the input's
 /// and the field's) span at most a factor of 64 (block side max(2 r_min, r_max / 4) <=
 /// 16 r_min), on per-block sample lists (no triangulation either: SiftMethod::blocks);
-/// otherwise on a CGAL regular triangulation. All judge a pair exactly (see sift.cpp); SiftStats::method tells which ran.
+/// otherwise on a CGAL regular triangulation. All judge a pair exactly (see sift.cpp);
+/// SiftStats::method tells which ran.
 /// Preconditions: the samples lie in the domain, are conflict-free and cover it (callers that
 /// accept foreign input check first with checks.hpp); r_i is the sample's own radius.
 /// Throws InvalidArgument for a sample outside the domain or a radius that is not finite > 0.
@@ -80,7 +82,9 @@ struct SiftStats {
 ///    samples whose power cell misses their own disk, found at the start and whenever a new
 ///    disk covers a sample's centre; counted in SiftStats::hidden_dropped);
 ///  - the output lists the surviving input samples in their input order, then the new points
-///    in the order they were made; the same input, field and options give the same output.
+///    in the order they were made; the same input, field and options give the same output,
+///    whatever the number of threads (the block path sweeps a large input as regions side by
+///    side, cut where the input alone decides, see sift_blocks.cpp).
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
                          const SiftOptions& options = {}, SiftStats* stats = nullptr);
 
