@@ -106,7 +106,8 @@ class VarSifter {
     // The field's largest radius over each block: bounds for boxes without a field query.
     field_max_.resize(columns_ * rows_);
     field_min_.resize(columns_ * rows_);
-    for (std::size_t cy = 0; cy < rows_; ++cy) {
+    // Rows side by side (each writes its own entries; the field is read only).
+    tbb::parallel_for(std::size_t(0), rows_, [&](std::size_t cy) {
       for (std::size_t cx = 0; cx < columns_; ++cx) {
         const Box box{double(cx) * block_, double(cy) * block_,
                       std::min(domain_.width, double(cx + 1) * block_),
@@ -115,7 +116,7 @@ class VarSifter {
         field_max_[cy * columns_ + cx] = range.max;
         field_min_[cy * columns_ + cx] = range.min;
       }
-    }
+    });
     alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
     for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
@@ -126,8 +127,15 @@ class VarSifter {
     stats = {};
     stats.points_in = samples_.size();
     // Redundant input samples: only a sample whose centre another disk covers can be one.
+    // Which centres are covered before any drop is found side by side; a drop only uncovers,
+    // so the samples in index order that are still covered and redundant are dropped exactly
+    // as a loop over all of them would.
+    std::vector<std::uint8_t> covered(samples_.size(), 0);
+    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
+      covered[i] = centre_covered(static_cast<std::uint32_t>(i));
+    });
     for (std::uint32_t i = 0; i < samples_.size(); ++i) {
-      if (alive_[i] && centre_covered(i) && redundant(i)) drop(i);
+      if (covered[i] && alive_[i] && centre_covered(i) && redundant(i)) drop(i);
     }
     if (options_.order == PairOrder::sweep) {
       sweep_passes(stats);
