@@ -165,6 +165,18 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
                           ? s.spacing / mm_per_pixel
                           : s.spacing * std::max(1.0, double(long_side) / s.resolution);
   result.rmin = rmin;
+  // The edges need only the photo: they are traced on a thread of their own while the
+  // field is made and sampled and sifted.
+  std::future<std::vector<sizing::Polyline>> edges;
+  if (s.edges) {
+    sizing::EdgeOptions edge_options = s.edge_options;
+    // The fraction of the diagonal is the same in the working image as in the photo.
+    if (s.edge_min_length_scale)
+      edge_options.min_length =
+          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
+    edges = std::async(std::launch::async,
+                       [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
+  }
   const double density = s.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
@@ -188,17 +200,6 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
                   "--rmin or lower --resolution)",
                   estimate, s.max_points);
     throw CommandError(exit_usage, message);
-  }
-  // The edges need only the photo: they are traced on a thread of their own meanwhile.
-  std::future<std::vector<sizing::Polyline>> edges;
-  if (s.edges) {
-    sizing::EdgeOptions edge_options = s.edge_options;
-    // The fraction of the diagonal is the same in the working image as in the photo.
-    if (s.edge_min_length_scale)
-      edge_options.min_length =
-          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
-    edges = std::async(std::launch::async,
-                       [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
   }
 
   progress.stage("sampling");
