@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -61,11 +62,13 @@ class GridSifter {
     near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
     shared_storage_.resize(shared_side * shared_side);
     partner_storage_.resize(2 * partner_side * partner_side);
-    partner_cells_.resize(partner_side * partner_side);
     for (Neighbours* nb : {&nb_u_, &nb_v_}) {
       nb->x.resize(partner_side * partner_side);
       nb->y.resize(partner_side * partner_side);
     }
+    nb_u_.cell.resize(partner_side * partner_side);
+    nb_take_.resize(partner_side * partner_side);
+    partner_list_.resize(partner_side * partner_side);
     pair_i_.resize(partner_side * partner_side * partner_side * partner_side / 2 + 1);
     pair_j_.resize(pair_i_.size());
     cand_x_.resize(2 * pair_i_.size());
@@ -85,6 +88,20 @@ class GridSifter {
       Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
       if (s.index != kNoIndex) return false;
       s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i), 1, 0};
+    }
+    const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
+    words_per_column_ = (strip_rows_ + 63) / 64;
+    row_word_.resize(rows_);
+    row_bit_.resize(rows_);
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      const std::size_t strip = cy / strip_rows_, in = cy - strip * strip_rows_;
+      row_word_[cy] = static_cast<std::uint32_t>(strip * columns_ * words_per_column_ + in / 64);
+      row_bit_[cy] = static_cast<std::uint8_t>(in % 64);
+    }
+    dirty_bits_.assign(strips * columns_ * words_per_column_, 0);
+    next_bits_.assign(dirty_bits_.size(), 0);
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      mark(dirty_bits_, cell_of(samples_[i].x, samples_[i].y));
     }
     alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
@@ -106,9 +123,22 @@ class GridSifter {
         --stats.passes;
         break;
       }
-      for (Slot& slot : grid_) {
-        slot.dirty = slot.next_dirty;
-        slot.next_dirty = 0;
+      if (options_.order == PairOrder::sweep) {
+        // Only the cells marked in either set can have a flag set.
+        for (std::size_t w = 0; w < dirty_bits_.size(); ++w) {
+          for (std::uint64_t bits = dirty_bits_[w] | next_bits_[w]; bits != 0; bits &= bits - 1) {
+            Slot& slot = grid_[cell_of_bit(w, std::countr_zero(bits))];
+            slot.dirty = slot.next_dirty;
+            slot.next_dirty = 0;
+          }
+        }
+        dirty_bits_.swap(next_bits_);
+        std::fill(next_bits_.begin(), next_bits_.end(), 0);
+      } else {
+        for (Slot& slot : grid_) {
+          slot.dirty = slot.next_dirty;
+          slot.next_dirty = 0;
+        }
       }
     }
     if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
@@ -146,6 +176,20 @@ class GridSifter {
     return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_cell_)));
   }
   std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
+
+  // The sweep's cells in bit sets (dirty_bits_: Slot::dirty may be set, next_bits_:
+  // Slot::next_dirty may be), a word per 64 rows of a strip's column, in sweep order.
+  void mark(std::vector<std::uint64_t>& bits, std::size_t cell) {
+    const std::size_t cy = cell / columns_, cx = cell - cy * columns_;
+    bits[row_word_[cy] + cx * words_per_column_] |= std::uint64_t(1) << row_bit_[cy];
+  }
+  std::size_t cell_of_bit(std::size_t word, int bit) const {
+    const std::size_t column_words = word / words_per_column_;  // strip * columns_ + cx
+    const std::size_t strip = column_words / columns_, cx = column_words - strip * columns_;
+    const std::size_t cy = strip * strip_rows_ + (word - column_words * words_per_column_) * 64 +
+                           static_cast<std::size_t>(bit);
+    return cy * columns_ + cx;
+  }
 
   bool grid_valid() const {
     std::size_t alive = 0, occupied = 0;
@@ -185,21 +229,25 @@ class GridSifter {
     partners_ = std::span<const Slot>(taken, kept);
   }
 
-  // The sweep's partners of u (in cell (ucx, ucy)): those within 2 r, clean or later in the
-  // sweep (strips of strip_rows_ rows bottom to top, each swept column by column from left to
-  // right, each column bottom to top), in grid order, into partners_ (with their cells in
-  // partner_cells_); and u's neighbours within 2 r (1 + 1e-6), relative and in units of r, into
-  // nb_u_.
+  // u's neighbours within 2 r (1 + 1e-6), relative and in units of r, into nb_u_ (in cell (ucx,
+  // ucy)), and the sweep's partners of u among them, in grid order, into partners_ (indices
+  // into nb_u_): those within 2 r, clean or later in the sweep (strips of strip_rows_ rows
+  // bottom to top, each swept column by column from left to right, each column bottom to top).
   void sweep_partners(const Slot& u, std::size_t ucx, std::size_t ucy) {
     const double reach = 2 * r_ * (1 + 2e-6);
     const std::size_t cx0 = column_of(u.x - reach), cx1 = column_of(u.x + reach);
     const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
     const std::size_t strip0 = ucy / strip_rows_ * strip_rows_, strip1 = strip0 + strip_rows_;
-    Slot* out = partner_storage_.data();
-    std::uint32_t* cells = partner_cells_.data();
     double* nx = nb_u_.x.data();
     double* ny = nb_u_.y.data();
-    std::size_t n = 0, m = 0;
+    std::uint32_t* cells = nb_u_.cell.data();
+    std::uint8_t* take = nb_take_.data();
+    // In locals: the stores below could alias the members.
+    const double ux = u.x, uy = u.y, inv_r = inv_r_, near2 = reach2_, reach2 = pc_reach2_;
+    const std::uint32_t self = u.index;
+    const Slot* grid = grid_.data();
+    const std::size_t columns = columns_;
+    std::size_t m = 0;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       // Later in the sweep: a later strip, or the same strip and a later column, or the same
       // column and a later row: iff cx + 1 > after.
@@ -207,21 +255,26 @@ class GridSifter {
                                 : cy < strip0 ? columns_ + 1
                                 : cy > ucy    ? ucx
                                               : ucx + 1;
-      const Slot* row = &grid_[cy * columns_];
+      const Slot* row = grid + cy * columns;
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const Slot& s = row[cx];
-        const double dx = s.x - u.x, dy = s.y - u.y, d2 = dx * dx + dy * dy;
-        const bool other = s.index != u.index;
-        out[n] = s;
-        cells[n] = static_cast<std::uint32_t>(cy * columns_ + cx);
-        n += (d2 < reach2_) & other & (!s.dirty | (cx + 1 > after));
-        nx[m] = dx * inv_r_;
-        ny[m] = dy * inv_r_;
-        m += (d2 < pc_reach2_) & other;
+        const double dx = s.x - ux, dy = s.y - uy, d2 = dx * dx + dy * dy;
+        nx[m] = dx * inv_r;
+        ny[m] = dy * inv_r;
+        cells[m] = static_cast<std::uint32_t>(cy * columns + cx);
+        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after));
+        m += (d2 < reach2) & (s.index != self);
       }
     }
+    nx[m] = ny[m] = kFar;
     nb_u_.count = m;
-    partners_ = std::span<const Slot>(out, n);
+    std::uint32_t* out = partner_list_.data();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      out[n] = static_cast<std::uint32_t>(i);
+      n += take[i];
+    }
+    partner_count_ = n;
   }
 
   // --- private corners ---------------------------------------------------------------------
@@ -237,6 +290,7 @@ class GridSifter {
   // out. (Crossings with w's own circle are never private in a maximal sample: the others
   // cover that circle.)
   static constexpr int kMaxPrivate = 12;
+  static constexpr double kFar = 1e9;  // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
   static constexpr float kApart = 4 * (1 + 1e-5f);
   struct PrivateCorners {
@@ -247,8 +301,14 @@ class GridSifter {
     std::uint16_t complete = 0;
     float x[kMaxPrivate], y[kMaxPrivate];  // relative to the sample, in units of r
   };
-  struct Neighbours {  // a sample's neighbours within 2 r (1 + 1e-6), relative, in units of r
+  // Two doubles, for the loops the compiler does not vectorize by itself.
+  using Pair = double __attribute__((vector_size(16)));
+  using Mask = std::int64_t __attribute__((vector_size(16)));
+  // A sample's neighbours within 2 r (1 + 1e-6), relative, in units of r; x[count], y[count]
+  // hold a point far from every disk (so that loops may take two at a time).
+  struct Neighbours {
     std::vector<double> x, y;
+    std::vector<std::uint32_t> cell;
     std::size_t count = 0;
   };
 
@@ -267,11 +327,19 @@ class GridSifter {
     std::uint16_t* pj = pair_j_.data();
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
+      const Pair xi = {nx[i], nx[i]}, yi = {ny[i], ny[i]};
+      for (std::size_t j = i + 1; j < n; j += 2) {  // two at a time
+        Pair xj, yj;
+        std::memcpy(&xj, nx + j, sizeof xj);
+        std::memcpy(&yj, ny + j, sizeof yj);
+        const Pair ex = xj - xi, ey = yj - yi, d2 = ex * ex + ey * ey;
+        const Mask cross = (d2 < kTangent) & (d2 >= 0.25);
         pi[pairs] = static_cast<std::uint16_t>(i);
         pj[pairs] = static_cast<std::uint16_t>(j);
-        pairs += (d2 < kTangent) & (d2 >= 0.25);
+        pairs -= cross[0];
+        pi[pairs] = static_cast<std::uint16_t>(i);
+        pj[pairs] = static_cast<std::uint16_t>(j + 1);
+        pairs -= cross[1];
       }
     }
     // ... their crossings well inside D_w ...
@@ -294,14 +362,21 @@ class GridSifter {
     }
     // ... that no other disk covers, in the domain.
     std::uint16_t count = 0;
+    const Domain domain = domain_;
+    const double r = r_;
     for (std::size_t k = 0; k < cands && count < kMaxPrivate; ++k) {
       const double x = cx[k], y = cy[k];
-      int under = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double dx = x - nx[i], dy = y - ny[i];
-        under += dx * dx + dy * dy < kClear;
+      // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
+      const Pair vx = {x, x}, vy = {y, y};
+      Mask under = {0, 0};
+      for (std::size_t i = 0; i < n; i += 2) {
+        Pair kx, ky;
+        std::memcpy(&kx, nx + i, sizeof kx);
+        std::memcpy(&ky, ny + i, sizeof ky);
+        const Pair dx = vx - kx, dy = vy - ky;
+        under -= dx * dx + dy * dy < kClear;
       }
-      if (under > 2 || !domain_.contains(wx + x * r_, wy + y * r_)) continue;
+      if (under[0] + under[1] > 2 || !domain.contains(wx + x * r, wy + y * r)) continue;
       e.x[count] = static_cast<float>(x);
       e.y[count] = static_cast<float>(y);
       ++count;
@@ -319,17 +394,23 @@ class GridSifter {
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
     double* nx = nb.x.data();
     double* ny = nb.y.data();
+    // In locals: the stores below could alias the members.
+    const double wx = w.x, wy = w.y, inv_r = inv_r_, reach2 = pc_reach2_;
+    const std::uint32_t self = w.index;
+    const Slot* grid = grid_.data();
+    const std::size_t columns = columns_;
     std::size_t m = 0;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      const Slot* row = &grid_[cy * columns_];
+      const Slot* row = grid + cy * columns;
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const Slot& s = row[cx];
-        const double dx = s.x - w.x, dy = s.y - w.y, d2 = dx * dx + dy * dy;
-        nx[m] = dx * inv_r_;
-        ny[m] = dy * inv_r_;
-        m += (d2 < pc_reach2_) & (s.index != w.index);
+        const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
+        nx[m] = dx * inv_r;
+        ny[m] = dy * inv_r;
+        m += (d2 < reach2) & (s.index != self);
       }
     }
+    nx[m] = ny[m] = kFar;
     nb.count = m;
   }
 
@@ -447,44 +528,53 @@ class GridSifter {
     const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
     std::size_t visited = 0;
     for (std::size_t strip = 0; strip < strips; ++strip) {
-      const std::size_t y0 = strip * strip_rows_, y1 = std::min(rows_, y0 + strip_rows_);
+      const std::size_t y0 = strip * strip_rows_;
       for (std::size_t cx = 0; cx < columns_; ++cx) {
-        for (std::size_t cy = y0; cy < y1; ++cy) {
-          const Slot su = grid_[cy * columns_ + cx];
-          const std::uint32_t u = su.index;
-          if (u == kNoIndex || !su.dirty) continue;
-          if (options_.progress && (++visited & 4095) == 0) {
-            report(double(cy * columns_ + cx) / double(grid_.size()), stats);
-          }
-          sweep_partners(su, cx, cy);
-          if (partners_.empty()) continue;
-          const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
-          PrivateCorners& eu = pc_cache_[pc_slot(cx, cy)];
-          if (eu.cell != ucell) {
-            eu.cell = ucell;
-            compute_private(su.x, su.y, nb_u_, eu);
-          }
-          pu_ = eu;
-          // Only a replacement changes the grid, and it removes u: the partners stay valid,
-          // and so do the candidates of N, gathered once for all of u's partners.
-          bool gathered = false;
-          for (std::size_t i = 0; i < partners_.size(); ++i) {
-            const Slot& v = partners_[i];
-            if (private_rejects(su, eu, v, partner_cells_[i])) {
-              ++stats.pairs_tried;
-              continue;
+        // The marked cells of the column, bottom to top.
+        for (std::size_t w = 0; w < words_per_column_; ++w) {
+          const std::size_t word = (strip * columns_ + cx) * words_per_column_ + w;
+          // From the word itself each time: a replacement may mark a cell above.
+          for (std::uint64_t above = ~std::uint64_t(0); (dirty_bits_[word] & above) != 0;) {
+            const int bit = std::countr_zero(dirty_bits_[word] & above);
+            above = bit == 63 ? 0 : ~std::uint64_t(0) << (bit + 1);
+            const std::size_t cy = y0 + w * 64 + static_cast<std::size_t>(bit);
+            const Slot su = grid_[cy * columns_ + cx];
+            const std::uint32_t u = su.index;
+            if (u == kNoIndex || !su.dirty) continue;
+            if (options_.progress && (++visited & 4095) == 0) {
+              report(double(cy * columns_ + cx) / double(grid_.size()), stats);
             }
-            if (!gathered) {
-              gather_shared(su);
-              gathered = true;
+            sweep_partners(su, cx, cy);
+            if (partner_count_ == 0) continue;
+            const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
+            PrivateCorners& eu = pc_cache_[pc_slot(cx, cy)];
+            if (eu.cell != ucell) {
+              eu.cell = ucell;
+              compute_private(su.x, su.y, nb_u_, eu);
             }
-            const Outcome outcome = try_pair(su, v, true);
-            count(outcome, stats);
-            if (outcome == Outcome::replaced) {
-              const Sample& o = samples_.back();
-              update_private({su.x, su.y}, {v.x, v.y}, {o.x, o.y});
+            pu_ = eu;
+            // Only a replacement changes the grid, and it removes u: the partners stay valid,
+            // and so do the candidates of N, gathered once for all of u's partners.
+            bool gathered = false;
+            for (std::size_t i = 0; i < partner_count_; ++i) {
+              const std::uint32_t vcell = nb_u_.cell[partner_list_[i]];
+              const Slot v = grid_[vcell];
+              if (private_rejects(su, eu, v, vcell)) {
+                ++stats.pairs_tried;
+                continue;
+              }
+              if (!gathered) {
+                gather_shared(su);
+                gathered = true;
+              }
+              const Outcome outcome = try_pair(su, v, true);
+              count(outcome, stats);
+              if (outcome == Outcome::replaced) {
+                const Sample& o = samples_.back();
+                update_private({su.x, su.y}, {v.x, v.y}, {o.x, o.y});
+              }
+              if (outcome != Outcome::kept) break;
             }
-            if (outcome != Outcome::kept) break;
           }
         }
       }
@@ -887,10 +977,16 @@ class GridSifter {
     grid_[cell_p] = Slot{};
     grid_[cell_q] = Slot{};
     alive_[p] = alive_[q] = 0;
-    for (const Disk& k : near_) grid_[k.index].next_dirty = 1;
+    for (const Disk& k : near_) {
+      Slot& s = grid_[k.index];
+      if (!s.next_dirty) mark(next_bits_, k.index);
+      s.next_dirty = 1;
+    }
     const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
     samples_.push_back({o.x, o.y, r_});
     grid_[cell] = {o.x, o.y, index, 1, 1};
+    mark(dirty_bits_, cell);
+    mark(next_bits_, cell);
     alive_.push_back(1);
     return Outcome::replaced;
   }
@@ -906,9 +1002,15 @@ class GridSifter {
   detail::HugeVector<Sample> samples_;
   detail::HugeVector<Slot> grid_;
   std::vector<std::uint8_t> alive_;
+  std::vector<std::uint64_t> dirty_bits_, next_bits_;  // see mark()
+  std::vector<std::uint32_t> row_word_;                // a row's first word in the bit sets
+  std::vector<std::uint8_t> row_bit_;                  // ... and its bit
+  std::size_t words_per_column_ = 1;
   std::vector<Slot> partner_storage_;
-  std::span<const Slot> partners_;
-  std::vector<std::uint32_t> partner_cells_;
+  std::span<const Slot> partners_;           // partners(), for the sorted orders
+  std::vector<std::uint8_t> nb_take_;        // sweep_partners' scratch
+  std::vector<std::uint32_t> partner_list_;  // the sweep's partners, indices into nb_u_
+  std::size_t partner_count_ = 0;
   double inv_r_ = 0, pc_reach2_ = 0;
   Neighbours nb_u_, nb_v_;  // u's (sweep_partners) and a partner's (gather_neighbours)
   std::vector<std::uint16_t> pair_i_, pair_j_;  // compute_private's scratch
