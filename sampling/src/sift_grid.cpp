@@ -9,6 +9,10 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
 
@@ -57,10 +61,7 @@ class GridSifter {
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
     const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
     const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
-    // ... and 8 r for the candidates shared by u's partners.
-    const std::size_t shared_side = static_cast<std::size_t>(8.00002 * r * inv_cell_) + 3;
-    near_storage_.resize(std::max(pair_side * pair_side, shared_side * shared_side));
-    shared_storage_.resize(shared_side * shared_side);
+    near_storage_.resize(pair_side * pair_side);
     partner_storage_.resize(2 * partner_side * partner_side);
     for (Neighbours* nb : {&nb_u_, &nb_v_}) {
       nb->x.resize(partner_side * partner_side);
@@ -346,7 +347,37 @@ class GridSifter {
     double* cx = cand_x_.data();
     double* cy = cand_y_.data();
     std::size_t cands = 0;
-    for (std::size_t k = 0; k < pairs; ++k) {
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    // Two pairs at a time (the square roots and divisions dominate).
+    for (; k + 1 < pairs; k += 2) {
+      const std::size_t i0 = pi[k], j0 = pj[k], i1 = pi[k + 1], j1 = pj[k + 1];
+      const __m128d xi = _mm_set_pd(nx[i1], nx[i0]), yi = _mm_set_pd(ny[i1], ny[i0]);
+      const __m128d ex = _mm_sub_pd(_mm_set_pd(nx[j1], nx[j0]), xi);
+      const __m128d ey = _mm_sub_pd(_mm_set_pd(ny[j1], ny[j0]), yi);
+      const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+      const __m128d h =
+          _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
+      const __m128d half = _mm_set1_pd(0.5);
+      const __m128d mx = _mm_add_pd(xi, _mm_mul_pd(half, ex));
+      const __m128d my = _mm_add_pd(yi, _mm_mul_pd(half, ey));
+      const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
+      alignas(16) double x0[2], y0[2], x1[2], y1[2];
+      _mm_store_pd(x0, _mm_sub_pd(mx, hy));
+      _mm_store_pd(y0, _mm_add_pd(my, hx));
+      _mm_store_pd(x1, _mm_add_pd(mx, hy));
+      _mm_store_pd(y1, _mm_sub_pd(my, hx));
+      for (int l = 0; l < 2; ++l) {
+        cx[cands] = x0[l];
+        cy[cands] = y0[l];
+        cands += x0[l] * x0[l] + y0[l] * y0[l] <= kInside;
+        cx[cands] = x1[l];
+        cy[cands] = y1[l];
+        cands += x1[l] * x1[l] + y1[l] * y1[l] <= kInside;
+      }
+    }
+#endif
+    for (; k < pairs; ++k) {
       const std::size_t i = pi[k], j = pj[k];
       const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
       const double h = std::sqrt(1 / d2 - 0.25);
@@ -364,8 +395,8 @@ class GridSifter {
     std::uint16_t count = 0;
     const Domain domain = domain_;
     const double r = r_;
-    for (std::size_t k = 0; k < cands && count < kMaxPrivate; ++k) {
-      const double x = cx[k], y = cy[k];
+    for (std::size_t c = 0; c < cands && count < kMaxPrivate; ++c) {
+      const double x = cx[c], y = cy[c];
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
       const Pair vx = {x, x}, vy = {y, y};
       Mask under = {0, 0};
@@ -385,7 +416,9 @@ class GridSifter {
     e.complete = 1;
   }
 
-  std::size_t pc_slot(std::size_t cx, std::size_t cy) const { return ((cx & 15) << 6) | (cy & 63); }
+  std::size_t pc_slot(std::size_t cx, std::size_t cy) const {
+    return ((cx & 15) << 6) | (cy & 63);
+  }
 
   // The neighbours of w (which is not in the grid's empty cells) into nb.
   void gather_neighbours(const Slot& w, Neighbours& nb) {
@@ -553,9 +586,7 @@ class GridSifter {
               compute_private(su.x, su.y, nb_u_, eu);
             }
             pu_ = eu;
-            // Only a replacement changes the grid, and it removes u: the partners stay valid,
-            // and so do the candidates of N, gathered once for all of u's partners.
-            bool gathered = false;
+            // Only a replacement changes the grid, and it removes u: the partners stay valid.
             for (std::size_t i = 0; i < partner_count_; ++i) {
               const std::uint32_t vcell = nb_u_.cell[partner_list_[i]];
               const Slot v = grid_[vcell];
@@ -563,11 +594,7 @@ class GridSifter {
                 ++stats.pairs_tried;
                 continue;
               }
-              if (!gathered) {
-                gather_shared(su);
-                gathered = true;
-              }
-              const Outcome outcome = try_pair(su, v, true);
+              const Outcome outcome = try_pair(su, v);
               count(outcome, stats);
               if (outcome == Outcome::replaced) {
                 const Sample& o = samples_.back();
@@ -850,7 +877,9 @@ class GridSifter {
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
-  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
+  void corner_hull() {
+    convex_hull(corners_, hull_, hull_out_);
+  }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
@@ -864,32 +893,7 @@ class GridSifter {
         [this](double x, double y) { return judge(x, y); }, found);
   }
 
-  // The occupied cells within 4 r of u (a little more), into shared_: every disk within 2 r
-  // of u or of a partner of u (which is within 2 r of u).
-  void gather_shared(const Slot& u) {
-    Disk* out = shared_storage_.data();
-    std::size_t n = 0;
-    const double reach = 4 * r_ * (1 + 2e-6), reach2 = reach * reach, slack = 1e-6 * r_;
-    const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
-    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
-      const double dy = std::max({0.0, row_y0 - u.y, u.y - row_y1});
-      if (dy >= reach) continue;
-      const double w = std::sqrt(reach2 - dy * dy) + slack;
-      const std::size_t cx0 = column_of(u.x - w), cx1 = column_of(u.x + w);
-      const Slot* row = &grid_[cy * columns_];
-      // Branch-free: about a third of the cells are occupied, at random.
-      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-        const Slot& s = row[cx];
-        out[n] = {s.x, s.y, static_cast<std::uint32_t>(cy * columns_ + cx), 0};
-        n += s.index != kNoIndex;
-      }
-    }
-    shared_ = std::span<const Disk>(out, n);
-  }
-
-  // `shared`: take N from shared_ (gather_shared of sp) instead of scanning the grid.
-  Outcome try_pair(const Slot sp, const Slot sq, bool shared = false) {
+  Outcome try_pair(const Slot sp, const Slot sq) {
     const std::uint32_t p = sp.index, q = sq.index;
     const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -903,21 +907,7 @@ class GridSifter {
     // uncovered).
     // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
-    if (shared) {
-      Disk* out = near_storage_.data();
-      std::size_t n = 0;
-      for (const Disk& c : shared_) {
-        const double x = c.x - origin_.x, y = c.y - origin_.y;
-        const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
-        const double dp = px * px + py * py, dq = qx * qx + qy * qy;
-        const bool take =
-            ((dp < gather2_) | (dq < gather2_)) & (c.index != cell_p) & (c.index != cell_q);
-        out[n] = {x, y, c.index, 0};
-        n += take;
-        conflict |= take & ((dp < r2_) | (dq < r2_));
-      }
-      near_ = std::span<Disk>(out, n);
-    } else {
+    {
       const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
       const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
       const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
@@ -1025,8 +1015,6 @@ class GridSifter {
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
   std::span<Disk> near_;  // N, in near_storage_
-  std::vector<Disk> shared_storage_;
-  std::span<const Disk> shared_;  // gather_shared: absolute coordinates, index = cell
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
