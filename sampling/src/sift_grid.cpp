@@ -654,7 +654,9 @@ class GridSifter {
   // closed D_p ∪ D_q and not strictly inside a disk of N other than skip_a, skip_b. Tolerant
   // both ways, so that a point near a border counts as in the void: a corner too many only
   // over-constrains o.
-  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
+  // `start`: the disk of N to test first (then on around N), where one covering x is likelier.
+  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b,
+               std::size_t start = 0) const {
     if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
         y > dom_y1_ + tolerance_) {
       return false;
@@ -664,9 +666,17 @@ class GridSifter {
     // One branch per test (`&`, not `&&`): the outcomes are random.
     if ((px * px + py * py > outer) & (qx * qx + qy * qy > outer)) return false;
     const double inner = r2_ * (1 - kInsideTolerance);
-    for (const Disk& k : near_) {
+    auto covers = [&](const Disk& k) {
       const double dx = x - k.x, dy = y - k.y;
-      if ((dx * dx + dy * dy < inner) & (k.index != skip_a) & (k.index != skip_b)) return false;
+      return (dx * dx + dy * dy < inner) & (k.index != skip_a) & (k.index != skip_b);
+    };
+    const std::size_t n = near_.size();
+    if (start >= n) start = 0;
+    for (std::size_t i = start; i < n; ++i) {
+      if (covers(near_[i])) return false;
+    }
+    for (std::size_t i = 0; i < start; ++i) {
+      if (covers(near_[i])) return false;
     }
     return true;
   }
@@ -691,16 +701,17 @@ class GridSifter {
   }
 
   // The crossings of two circles of radius r centred at a and b that lie in the void.
-  bool add_crossings(const Vec& a, const Vec& b, std::uint32_t ia, std::uint32_t ib) {
+  bool add_crossings(const Vec& a, const Vec& b, std::uint32_t ia, std::uint32_t ib,
+                     std::size_t start = 0) {
     const double ex = b.x - a.x, ey = b.y - a.y;
     const double d2 = ex * ex + ey * ey;
     if (d2 >= 4 * r2_ || d2 == 0) return true;
     const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));  // half chord / d
     const double mx = a.x + 0.5 * ex, my = a.y + 0.5 * ey;
-    if (in_void(mx - h * ey, my + h * ex, ia, ib) && !add_corner(mx - h * ey, my + h * ex)) {
+    if (in_void(mx - h * ey, my + h * ex, ia, ib, start) && !add_corner(mx - h * ey, my + h * ex)) {
       return false;
     }
-    if (in_void(mx + h * ey, my - h * ex, ia, ib) && !add_corner(mx + h * ey, my - h * ex)) {
+    if (in_void(mx + h * ey, my - h * ex, ia, ib, start) && !add_corner(mx + h * ey, my - h * ex)) {
       return false;
     }
     return true;
@@ -797,14 +808,15 @@ class GridSifter {
             (a.index == done[1][0] && b.index == done[1][1])) {
           continue;
         }
-        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index)) return false;
+        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i)) return false;
       }
     }
     const Vec q{-p_.x, -p_.y};
     if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
-    for (const Disk& k : near_) {
-      if (!add_crossings(p_, {k.x, k.y}, k.index, kNoIndex) ||
-          !add_crossings(q, {k.x, k.y}, k.index, kNoIndex)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Disk& k = near_[i];
+      if (!add_crossings(p_, {k.x, k.y}, k.index, kNoIndex, i) ||
+          !add_crossings(q, {k.x, k.y}, k.index, kNoIndex, i)) {
         return false;
       }
     }
@@ -812,7 +824,7 @@ class GridSifter {
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
         if (!add_crossings({near_[i].x, near_[i].y}, {near_[j].x, near_[j].y}, near_[i].index,
-                           near_[j].index)) {
+                           near_[j].index, i + 1)) {
           return false;
         }
       }
@@ -845,16 +857,16 @@ class GridSifter {
       if (worst >= limit) return 0;
     }
     // The farthest point of each circle from o is more than r away: none may be in the void.
-    auto far_in_void = [&](double cx, double cy, std::uint32_t index) {
+    auto far_in_void = [&](double cx, double cy, std::uint32_t index, std::size_t start) {
       const double dx = cx - o.x, dy = cy - o.y;
       const double d2 = dx * dx + dy * dy;
       if (!(d2 > 1e-24 * r2_)) return true;
       const double s = r_ / std::sqrt(d2);
-      return in_void(cx + s * dx, cy + s * dy, index, kNoIndex);
+      return in_void(cx + s * dx, cy + s * dy, index, kNoIndex, start);
     };
-    if (far_in_void(p_.x, p_.y, kNoIndex) || far_in_void(-p_.x, -p_.y, kNoIndex)) return 0;
-    for (const Disk& k : near_) {
-      if (far_in_void(k.x, k.y, k.index)) return 0;
+    if (far_in_void(p_.x, p_.y, kNoIndex, 0) || far_in_void(-p_.x, -p_.y, kNoIndex, 0)) return 0;
+    for (std::size_t i = 0; i < near_.size(); ++i) {
+      if (far_in_void(near_[i].x, near_[i].y, near_[i].index, i)) return 0;
     }
     return limit - worst;
   }
@@ -863,15 +875,15 @@ class GridSifter {
     const double x1 = x0 + side, y1 = y0 + side;
     if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
     const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
-    for (const Disk& k : near_) {
-      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
-      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
-      if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
-    }
     for (const Vec& c : hull_) {
       const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
       const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
       if (dx * dx + dy * dy >= r2_) return false;  // no disk from here reaches this corner
+    }
+    for (const Disk& k : near_) {
+      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
+      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
+      if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
     }
     return true;
   }
