@@ -844,12 +844,17 @@ class GridSifter {
       const double px = o.x - p_.x, py = o.y - p_.y, qx = o.x + p_.x, qy = o.y + p_.y;
       if (px * px + py * py >= r2_ && qx * qx + qy * qy >= r2_) return 0;
     }
+    const double limit = r2_ * (1 - kCoverMargin);
+    // The hull's corners (some of corners_) first: a failing o fails on one of them.
+    for (const Vec& c : hull_) {
+      const double dx = c.x - o.x, dy = c.y - o.y;
+      if (dx * dx + dy * dy >= limit) return 0;
+    }
     const double apart = r2_ * (1 + kConflictMargin);
     for (const Disk& k : near_) {
       const double dx = o.x - k.x, dy = o.y - k.y;
       if (dx * dx + dy * dy < apart) return 0;
     }
-    const double limit = r2_ * (1 - kCoverMargin);
     double worst = 0;
     for (const Vec& c : corners_) {
       const double dx = c.x - o.x, dy = c.y - o.y;
