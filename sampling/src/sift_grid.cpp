@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -56,6 +57,7 @@ class GridSifter {
     cell_ = r / std::sqrt(2.0) * (1 - 1e-9);
     inv_cell_ = 1 / cell_;
     columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
+    inv_columns_ = 1.0 / double(columns_);
     rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
     strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
@@ -126,11 +128,19 @@ class GridSifter {
       }
       if (options_.order == PairOrder::sweep) {
         // Only the cells marked in either set can have a flag set.
-        for (std::size_t w = 0; w < dirty_bits_.size(); ++w) {
-          for (std::uint64_t bits = dirty_bits_[w] | next_bits_[w]; bits != 0; bits &= bits - 1) {
-            Slot& slot = grid_[cell_of_bit(w, std::countr_zero(bits))];
-            slot.dirty = slot.next_dirty;
-            slot.next_dirty = 0;
+        std::size_t word = 0;
+        for (std::size_t y0 = 0; y0 < rows_; y0 += strip_rows_) {
+          for (std::size_t cx = 0; cx < columns_; ++cx) {
+            for (std::size_t w = 0; w < words_per_column_; ++w, ++word) {
+              for (std::uint64_t bits = dirty_bits_[word] | next_bits_[word]; bits != 0;
+                   bits &= bits - 1) {
+                const std::size_t cy =
+                    y0 + w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                Slot& slot = grid_[cy * columns_ + cx];
+                slot.dirty = slot.next_dirty;
+                slot.next_dirty = 0;
+              }
+            }
           }
         }
         dirty_bits_.swap(next_bits_);
@@ -181,15 +191,15 @@ class GridSifter {
   // The sweep's cells in bit sets (dirty_bits_: Slot::dirty may be set, next_bits_:
   // Slot::next_dirty may be), a word per 64 rows of a strip's column, in sweep order.
   void mark(std::vector<std::uint64_t>& bits, std::size_t cell) {
-    const std::size_t cy = cell / columns_, cx = cell - cy * columns_;
+    const auto [cx, cy] = column_row(cell);
     bits[row_word_[cy] + cx * words_per_column_] |= std::uint64_t(1) << row_bit_[cy];
   }
-  std::size_t cell_of_bit(std::size_t word, int bit) const {
-    const std::size_t column_words = word / words_per_column_;  // strip * columns_ + cx
-    const std::size_t strip = column_words / columns_, cx = column_words - strip * columns_;
-    const std::size_t cy = strip * strip_rows_ + (word - column_words * words_per_column_) * 64 +
-                           static_cast<std::size_t>(bit);
-    return cy * columns_ + cx;
+  // A cell's column and row, without a division (the estimate is off by one at most).
+  std::pair<std::size_t, std::size_t> column_row(std::size_t cell) const {
+    std::size_t cy = static_cast<std::size_t>(double(cell) * inv_columns_);
+    if (cy * columns_ > cell) --cy;
+    if ((cy + 1) * columns_ <= cell) ++cy;
+    return {cell - cy * columns_, cy};
   }
 
   bool grid_valid() const {
@@ -523,7 +533,8 @@ class GridSifter {
   // neighbours in nb_u_), v's in cell vcell: computed, or completed, only when needed.
   bool private_rejects(const Slot& u, PrivateCorners& eu, const Slot& v, std::uint32_t vcell) {
     if (far_from_centre(u, pu_, v)) return true;
-    PrivateCorners* ev = &pc_cache_[pc_slot(vcell % columns_, vcell / columns_)];
+    const auto [vcx, vcy] = column_row(vcell);
+    PrivateCorners* ev = &pc_cache_[pc_slot(vcx, vcy)];
     if (ev->cell != vcell) {
       gather_neighbours(v, nb_v_);
       ev->cell = vcell;
@@ -1013,6 +1024,7 @@ class GridSifter {
   std::vector<std::uint32_t> row_word_;                // a row's first word in the bit sets
   std::vector<std::uint8_t> row_bit_;                  // ... and its bit
   std::size_t words_per_column_ = 1;
+  double inv_columns_ = 1;
   std::vector<Slot> partner_storage_;
   std::span<const Slot> partners_;           // partners(), for the sorted orders
   std::vector<std::uint8_t> nb_take_;        // sweep_partners' scratch
