@@ -39,6 +39,9 @@ namespace {
 // of N that point is r + |x_k - o| > r away, so a valid o has none of them in V. With the
 // input conflict-free, p and q themselves lie in V, so V is never empty here.
 // o itself is drawn in D_p ∪ D_q outside every disk of N: no other disk comes within r of it.
+//
+// The sweep rejects most pairs before it gathers N, from corners of the void it knows already:
+// the "private corners" of p and of q (see below), cached while the sweep passes them.
 
 class GridSifter {
  public:
