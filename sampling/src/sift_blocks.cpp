@@ -542,8 +542,15 @@ class VarSifter {
   }
   std::size_t block_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
 
+  // A region about to touch what is not its own: scan_inside and near_seam keep this from
+  // happening; checked all the same, as it would be a race.
+  [[noreturn]] static void outside() {
+    throw std::logic_error("sift: a region reached beyond its rows");
+  }
+
   void insert(std::uint32_t i) {
     const Sample& s = samples_[i];
+    if (guarded_ && (row_of(s.y) < lo_ || row_of(s.y) >= hi_)) outside();
     const std::size_t b = block_of(s.x, s.y);
     blocks_[b].push_back({s.x, s.y, s.r, i});
     block_r_[b] = std::max(block_r_[b], s.r);
@@ -554,6 +561,7 @@ class VarSifter {
 
   void erase(std::uint32_t i) {
     const Sample& s = samples_[i];
+    if (guarded_ && (row_of(s.y) < lo_ || row_of(s.y) >= hi_)) outside();
     const std::size_t b = block_of(s.x, s.y);
     std::vector<Entry>& list = blocks_[b];
     double r = 0;
@@ -598,13 +606,17 @@ class VarSifter {
           const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
           const double dx = std::max({0.0, bx0 - x, x - bx1});
           const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
-          if (dx * dx + dy * dy < limit * limit) local = r;
+          if (dx * dx + dy * dy < limit * limit) {
+            if (guarded_ && (sy < lo_ / kSuper || sy >= (hi_ + kSuper - 1) / kSuper)) outside();
+            local = r;
+          }
         }
       }
     }
     const double far = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
     const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
     const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
+    if (guarded_ && (cy0 < lo_ || cy1 >= hi_)) outside();
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       const double by0 = double(cy) * block_, by1 = by0 + block_;
       const double dy = std::max({0.0, by0 - y, y - by1});
