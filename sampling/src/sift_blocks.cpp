@@ -446,7 +446,9 @@ class VarSifter {
   }
 
   // Whether scan(x, y, reach) reads only blocks of the rows [lo_, hi_), and no superblock
-  // outside them can widen its window even at the bound it may reach in this pass.
+  // outside them can widen its window, now or later in this pass: every superblock is taken at
+  // the most its bound can reach in this pass (a replacement made after this check raises the
+  // bounds of its own superblocks, before the redundancy checks scan).
   bool scan_inside(double x, double y, double reach) const {
     const std::size_t slo = lo_ / kSuper, shi = (hi_ + kSuper - 1) / kSuper;
     const std::vector<double>& fixed = state_->static_super;
@@ -464,7 +466,7 @@ class VarSifter {
       const double dy = std::max({0.0, by0 - y, y - by1});
       for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
         const std::size_t i = sy * scolumns_ + sx;
-        const double r = outside ? fixed[i] : load_relaxed(super_r_[i]);
+        const double r = fixed[i];
         if (r <= local) continue;
         const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
         const double dx = std::max({0.0, bx0 - x, x - bx1});

@@ -171,7 +171,7 @@ TEST(SiftBlocks, SameInputSameOutput) {
 
 // A large input is swept as regions side by side (sift_blocks.cpp): the seams come from the
 // input alone, so every thread count gives the same bytes, and the samples on both sides of
-// a seam still pass the exact checks.
+// a seam still pass the exact checks. A region that reached beyond its rows would throw.
 TEST(SiftBlocks, RegionsGiveTheSameOutputWhateverTheThreadCount) {
   const int width = 640, height = 480;
   std::vector<float> radii(std::size_t(width) * height);
