@@ -33,7 +33,6 @@
 #include <numeric>
 #include <string>
 
-#include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
 #include "stipple/sampling/random.hpp"
 #include "stipple/sampling/sift.hpp"
@@ -329,9 +328,7 @@ class Sifter {
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
-  void corner_hull() {
-    convex_hull(corners_, hull_, hull_out_);
-  }
+  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
 
   // Candidate o (global coordinates); returns the slack (> 0) when valid, else a value <= 0.
   double judge(double ox, double oy) {

@@ -67,7 +67,8 @@ class VarSifter {
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
       : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
-    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation in a
+    // sweep of one region (regions reserve ranges of indices, sweep_regions).
     samples_.reserve(input.size() + input.size() / 2 + 1);
     samples_.assign(input.begin(), input.end());
   }
@@ -450,35 +451,11 @@ class VarSifter {
   // the most its bound can reach in this pass (a replacement made after this check raises the
   // bounds of its own superblocks, before the redundancy checks scan).
   bool scan_inside(double x, double y, double reach) const {
-    const std::size_t slo = lo_ / kSuper, shi = (hi_ + kSuper - 1) / kSuper;
     const std::vector<double>& fixed = state_->static_super;
-    double local = 0;
-    const double far = reach + rmax_;
-    const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
-    const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
-    const std::size_t ax0 = static_cast<std::size_t>(sx0),
-                      ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
-    const std::size_t ay0 = static_cast<std::size_t>(sy0),
-                      ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
-    for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
-      const bool outside = sy < slo || sy >= shi;
-      const double by0 = double(sy) * super_, by1 = by0 + super_;
-      const double dy = std::max({0.0, by0 - y, y - by1});
-      for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
-        const std::size_t i = sy * scolumns_ + sx;
-        const double r = fixed[i];
-        if (r <= local) continue;
-        const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
-        const double dx = std::max({0.0, bx0 - x, x - bx1});
-        const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
-        if (dx * dx + dy * dy < limit * limit) {
-          if (outside) return false;
-          local = r;
-        }
-      }
-    }
-    const double window = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
-    return row_of(y - window) >= lo_ && row_of(y + window) < hi_;
+    bool outside = false;
+    const double window = scan_window(
+        x, y, reach, [&](std::size_t i) { return fixed[i]; }, outside);
+    return !outside && row_of(y - window) >= lo_ && row_of(y + window) < hi_;
   }
 
   // A new sample: in this region's range of indices, or appended.
@@ -586,39 +563,48 @@ class VarSifter {
 
   // Calls visit(entry) for every live sample whose disk can meet the disk (x, y, reach) (the
   // entry's own radius is added to reach when pruning blocks; the caller tests exactly).
-  template <class Visit>
-  void scan(double x, double y, double reach, Visit&& visit) const {
-    // The largest radius of the superblocks whose disks can reach the query bounds the window:
-    // a disk meeting it lies in a superblock at distance < reach + r <= reach + its bound.
+  // The half-width of the blocks scan(x, y, reach) reads: reach plus the largest bound among
+  // the superblocks whose disks can reach the query (a disk meeting it lies in a superblock at
+  // distance < reach + r <= reach + its bound), bound(i) being superblock i's. `outside` is set
+  // when a superblock outside this copy's rows is among them.
+  template <class Bound>
+  double scan_window(double x, double y, double reach, Bound&& bound, bool& outside) const {
+    const std::size_t slo = lo_ / kSuper, shi = (hi_ + kSuper - 1) / kSuper;
     double local = 0;
-    {
-      const double far = reach + rmax_;
-      const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
-      const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
-      const std::size_t ax0 = static_cast<std::size_t>(sx0),
-                        ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
-      const std::size_t ay0 = static_cast<std::size_t>(sy0),
-                        ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
-      for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
-        const double by0 = double(sy) * super_, by1 = by0 + super_;
-        const double dy = std::max({0.0, by0 - y, y - by1});
-        for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
-          const double r = load_relaxed(super_r_[sy * scolumns_ + sx]);
-          if (r <= local) continue;
-          const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
-          const double dx = std::max({0.0, bx0 - x, x - bx1});
-          const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
-          if (dx * dx + dy * dy < limit * limit) {
-            if (guarded_ && (sy < lo_ / kSuper || sy >= (hi_ + kSuper - 1) / kSuper)) outside();
-            local = r;
-          }
+    const double far = reach + rmax_;
+    const double sx0 = std::max(0.0, (x - far) * inv_super_), sx1 = (x + far) * inv_super_;
+    const double sy0 = std::max(0.0, (y - far) * inv_super_), sy1 = (y + far) * inv_super_;
+    const std::size_t ax0 = static_cast<std::size_t>(sx0),
+                      ax1 = std::min(scolumns_ - 1, static_cast<std::size_t>(std::max(0.0, sx1)));
+    const std::size_t ay0 = static_cast<std::size_t>(sy0),
+                      ay1 = std::min(srows_ - 1, static_cast<std::size_t>(std::max(0.0, sy1)));
+    for (std::size_t sy = std::min(ay0, srows_ - 1); sy <= ay1; ++sy) {
+      const bool other = sy < slo || sy >= shi;
+      const double by0 = double(sy) * super_, by1 = by0 + super_;
+      const double dy = std::max({0.0, by0 - y, y - by1});
+      for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
+        const double r = bound(sy * scolumns_ + sx);
+        if (r <= local) continue;
+        const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
+        const double dx = std::max({0.0, bx0 - x, x - bx1});
+        const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
+        if (dx * dx + dy * dy < limit * limit) {
+          outside |= other;
+          local = r;
         }
       }
     }
-    const double far = (reach + local) * (1 + 1e-6) + 1e-9 * block_;
+    return (reach + local) * (1 + 1e-6) + 1e-9 * block_;
+  }
+
+  template <class Visit>
+  void scan(double x, double y, double reach, Visit&& visit) const {
+    bool beyond = false;
+    const double far = scan_window(
+        x, y, reach, [&](std::size_t i) { return load_relaxed(super_r_[i]); }, beyond);
     const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
     const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
-    if (guarded_ && (cy0 < lo_ || cy1 >= hi_)) outside();
+    if (guarded_ && (beyond || cy0 < lo_ || cy1 >= hi_)) outside();
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       const double by0 = double(cy) * block_, by1 = by0 + block_;
       const double dy = std::max({0.0, by0 - y, y - by1});
@@ -849,17 +835,8 @@ class VarSifter {
       if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
     }
     std::sort(near_.begin(), near_.end(), before);
-    ring_.clear();
     if (n >= 2) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = i + 1 == n ? 0 : i + 1;
-        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
-        if (mid >= 4) mid -= 4;
-        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
-        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
-        if (n == 2) break;
-      }
-      std::sort(ring_.begin(), ring_.end());
+      ring_by_axis(near_, ring_);
       for (const auto& [axis, i] : ring_) {
         const Disk& a = near_[i];
         const Disk& b = near_[i + 1 == n ? 0 : i + 1];

@@ -10,9 +10,9 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "huge_page_allocator.hpp"
 #include "stipple/sampling/random.hpp"
 #include "stipple/sampling/sift.hpp"
 
@@ -236,6 +236,25 @@ inline double diamond_angle(double x, double y) {
   const double t =
       std::bit_cast<double>(std::bit_cast<std::uint64_t>(num / d) ^ (std::uint64_t(!right) << 63));
   return double(2 * int(!upper) + int(upper != right)) + t;
+}
+
+// The pairs of angular neighbours (i, i + 1 mod n) of `near`, sorted by pseudo-angle around
+// the pair's midpoint (axis through p and q at angles 0 and 2), into `ring` as (distance of
+// the pair's middle angle from the axis, i), nearest first: the void's far ends first. Two
+// disks make one pair.
+template <class Disks>
+void ring_by_axis(const Disks& near, std::vector<std::pair<double, std::uint32_t>>& ring) {
+  const std::size_t n = near.size();
+  ring.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    double mid = 0.5 * (double(near[i].angle) + double(near[j].angle) + (j == 0 ? 4 : 0));
+    if (mid >= 4) mid -= 4;
+    const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
+    ring.push_back({axis, static_cast<std::uint32_t>(i)});
+    if (n == 2) break;
+  }
+  std::sort(ring.begin(), ring.end());
 }
 
 // Sifts constant-radius samples on a grid (sift_grid.cpp); false, with `samples` untouched,

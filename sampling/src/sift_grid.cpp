@@ -804,17 +804,8 @@ class GridSifter {
     std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
       return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
     });
-    ring_.clear();
     if (n >= 2) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t j = i + 1 == n ? 0 : i + 1;
-        double mid = 0.5 * (double(near_[i].angle) + double(near_[j].angle) + (j == 0 ? 4 : 0));
-        if (mid >= 4) mid -= 4;
-        const double axis = std::min({mid, std::abs(mid - 2), 4 - mid});
-        ring_.push_back({axis, static_cast<std::uint32_t>(i)});
-        if (n == 2) break;
-      }
-      std::sort(ring_.begin(), ring_.end());
+      ring_by_axis(near_, ring_);
       for (const auto& [axis, i] : ring_) {
         const Disk& a = near_[i];
         const Disk& b = near_[i + 1 == n ? 0 : i + 1];
