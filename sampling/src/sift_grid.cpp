@@ -79,6 +79,15 @@ class GridSifter {
     pair_j_.resize(pair_i_.size());
     cand_x_.resize(2 * pair_i_.size());
     cand_y_.resize(2 * pair_i_.size());
+    fx_.resize(68);
+    fy_.resize(68);
+    pa_.resize(64 * 64);
+    pb_.resize(64 * 64);
+    cand_skip_.resize(2 * 64 * 64);
+    if (cand_x_.size() < cand_skip_.size()) {
+      cand_x_.resize(cand_skip_.size());
+      cand_y_.resize(cand_skip_.size());
+    }
     pc_cache_.resize(16 * 64);
     inv_r_ = 1 / r;
     pc_reach2_ = 4 * r2_ * (1 + 1e-6);
@@ -841,6 +850,171 @@ class GridSifter {
     return true;
   }
 
+  // find_corners' corners, the same set of them, without its early rejections (few pairs get
+  // here that the corners reject: the private corners rejected them). The same crossings are
+  // computed, each from the same two circles in the same order (so to the same bits), and
+  // kept when in the void; which ones are kept, and whether two of them are too far apart,
+  // does not depend on the order they are tried in, and neither do the convex hull, the box or
+  // the judge that use them.
+  bool find_corners_all() {
+    const std::size_t n = near_.size();
+    if (n + 2 > 64) return find_corners();  // the coverage masks below have 64 bits
+    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
+    const double ux = p_.x / len, uy = p_.y / len;
+    // find_corners' angular order, and its first pairs, picked before its sort.
+    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      Disk& k = near_[i];
+      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
+      if (k.angle < near_[first].angle) first = i;
+      if (k.angle > near_[last].angle) last = i;
+      if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
+      if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
+    }
+    // The circles: N's (0 to n - 1), p's (n) and q's (n + 1), and a far point after them.
+    double* X = fx_.data();
+    double* Y = fy_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      X[i] = near_[i].x;
+      Y[i] = near_[i].y;
+    }
+    X[n] = p_.x;
+    Y[n] = p_.y;
+    X[n + 1] = -p_.x;
+    Y[n + 1] = -p_.y;
+    X[n + 2] = Y[n + 2] = 1e100;
+    X[n + 3] = Y[n + 3] = 1e100;
+    // The ordered pairs of circles find_corners crosses: every two of N in sorted order (the
+    // key: angle, then cell), the wrapping pair (last, first) the other way round (and for
+    // two disks both ways), the two pairs it starts with, then p with q and each of p and q
+    // with each disk of N.
+    auto before = [&](std::size_t i, std::size_t j) {
+      return near_[i].angle < near_[j].angle ||
+             (near_[i].angle == near_[j].angle && near_[i].index < near_[j].index);
+    };
+    std::size_t s0 = 0, s1 = 0;  // the first and last in sorted order
+    for (std::size_t i = 1; i < n; ++i) {
+      if (before(i, s0)) s0 = i;
+      if (before(s1, i)) s1 = i;
+    }
+    std::uint8_t* A = pa_.data();
+    std::uint8_t* B = pb_.data();
+    std::size_t m = 0;
+    auto push = [&](std::size_t a, std::size_t b) {
+      A[m] = static_cast<std::uint8_t>(a);
+      B[m] = static_cast<std::uint8_t>(b);
+      ++m;
+    };
+    if (n >= 2) push(last, first);
+    if (below_pi != n && above_pi != n && n >= 3) push(below_pi, above_pi);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        std::size_t a = i, b = j;
+        if (before(j, i)) std::swap(a, b);
+        if (n >= 3 && a == s0 && b == s1) std::swap(a, b);
+        push(a, b);
+      }
+    }
+    push(n, n + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      push(n, i);
+      push(n + 1, i);
+    }
+    // The pairs that cross (branch-free: the outcomes are random) ...
+    const double four_r2 = 4 * r2_;
+    std::size_t crossing = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t a = A[k], b = B[k];
+      const double ex = X[b] - X[a], ey = Y[b] - Y[a], d2 = ex * ex + ey * ey;
+      A[crossing] = static_cast<std::uint8_t>(a);
+      B[crossing] = static_cast<std::uint8_t>(b);
+      crossing += (d2 < four_r2) & (d2 != 0);
+    }
+    // ... their crossings, as add_crossings computes them, two pairs at a time ...
+    double* cx = cand_x_.data();
+    double* cy = cand_y_.data();
+    std::uint64_t* skip = cand_skip_.data();
+    std::size_t cands = 0;
+    auto emit = [&](double x, double y, std::size_t a, std::size_t b) {
+      cx[cands] = x;
+      cy[cands] = y;
+      skip[cands] = (std::uint64_t(1) << a) | (std::uint64_t(1) << b);
+      ++cands;
+    };
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128d r2 = _mm_set1_pd(r2_), quarter = _mm_set1_pd(0.25), zero = _mm_setzero_pd();
+    const __m128d half = _mm_set1_pd(0.5);
+    for (; k + 1 < crossing; k += 2) {
+      const std::size_t a0 = A[k], b0 = B[k], a1 = A[k + 1], b1 = B[k + 1];
+      const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
+      const __m128d ex = _mm_sub_pd(_mm_set_pd(X[b1], X[b0]), ax);
+      const __m128d ey = _mm_sub_pd(_mm_set_pd(Y[b1], Y[b0]), ay);
+      const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+      // std::max(0.0, v) is v when 0 < v, else 0 (NaN too): _mm_max_pd(v, 0) likewise.
+      const __m128d h = _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
+      const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
+      const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
+      const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
+      alignas(16) double x0[2], y0[2], x1[2], y1[2];
+      _mm_store_pd(x0, _mm_sub_pd(mx, hy));
+      _mm_store_pd(y0, _mm_add_pd(my, hx));
+      _mm_store_pd(x1, _mm_add_pd(mx, hy));
+      _mm_store_pd(y1, _mm_sub_pd(my, hx));
+      emit(x0[0], y0[0], a0, b0);
+      emit(x1[0], y1[0], a0, b0);
+      emit(x0[1], y0[1], a1, b1);
+      emit(x1[1], y1[1], a1, b1);
+    }
+#endif
+    for (; k < crossing; ++k) {
+      const std::size_t a = A[k], b = B[k];
+      const double ex = X[b] - X[a], ey = Y[b] - Y[a];
+      const double d2 = ex * ex + ey * ey;
+      const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
+      const double mx = X[a] + 0.5 * ex, my = Y[a] + 0.5 * ey;
+      emit(mx - h * ey, my + h * ex, a, b);
+      emit(mx + h * ey, my - h * ex, a, b);
+    }
+    // ... in the domain and D_p ∪ D_q (in_void's first tests) ...
+    const double bx0 = dom_x0_ - tolerance_, bx1 = dom_x1_ + tolerance_;
+    const double by0 = dom_y0_ - tolerance_, by1 = dom_y1_ + tolerance_;
+    const double outer = r2_ * (1 + kInsideTolerance);
+    const double pxc = p_.x, pyc = p_.y;
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < cands; ++c) {
+      const double x = cx[c], y = cy[c];
+      const double px = x - pxc, py = y - pyc, qx = x + pxc, qy = y + pyc;
+      const bool in = !(x < bx0) & !(x > bx1) & !(y < by0) & !(y > by1) &
+                      !((px * px + py * py > outer) & (qx * qx + qy * qy > outer));
+      cx[kept] = x;
+      cy[kept] = y;
+      skip[kept] = skip[c];
+      kept += in;
+    }
+    // ... and strictly inside no disk of N but theirs (two disks at a time, to the far point).
+    const double inner = r2_ * (1 - kInsideTolerance);
+    const std::uint64_t own = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1;
+    for (std::size_t c = 0; c < kept; ++c) {
+      const Pair vx = {cx[c], cx[c]}, vy = {cy[c], cy[c]};
+      std::uint64_t covered = 0;
+      for (std::size_t i = 0; i < n; i += 2) {
+        Pair kx, ky;
+        std::memcpy(&kx, X + i, sizeof kx);
+        std::memcpy(&ky, Y + i, sizeof ky);
+        const Pair dx = vx - kx, dy = vy - ky;
+        const Mask under = dx * dx + dy * dy < inner;
+        covered |= (std::uint64_t(under[0] & 1) | (std::uint64_t(under[1] & 1) << 1)) << i;
+      }
+      if ((covered & own & ~skip[c]) == 0 && !add_corner(cx[c], cy[c])) return false;
+    }
+    const double extent = len + r_ + tolerance_;
+    if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
+      if (!add_border_corners()) return false;
+    }
+    return true;
+  }
+
   // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
   double judge(double ox, double oy) {
     if (!domain_.contains(ox, oy)) return 0;
@@ -976,7 +1150,7 @@ class GridSifter {
       box_y0_ = std::min(box_y0_, c.y);
       box_y1_ = std::max(box_y1_, c.y);
     }
-    if (!find_corners()) return Outcome::kept;
+    if (!find_corners_all()) return Outcome::kept;
     corners_.push_back(p_);
     corners_.push_back({-p_.x, -p_.y});
     corner_hull();
@@ -1037,7 +1211,10 @@ class GridSifter {
   Vec origin_, p_;
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
-  std::span<Disk> near_;  // N, in near_storage_
+  std::vector<double> fx_, fy_;           // find_corners_all: the circles
+  std::vector<std::uint8_t> pa_, pb_;     // ... the pairs of them
+  std::vector<std::uint64_t> cand_skip_;  // ... and each crossing's two circles
+  std::span<Disk> near_;                  // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
