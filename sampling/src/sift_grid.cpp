@@ -80,6 +80,7 @@ class GridSifter {
     cand_x_.resize(2 * pair_i_.size());
     cand_y_.resize(2 * pair_i_.size());
     fx_.resize(68);
+    key_.resize(64);
     fy_.resize(68);
     pa_.resize(64 * 64);
     pb_.resize(64 * 64);
@@ -888,14 +889,17 @@ class GridSifter {
     // key: angle, then cell), the wrapping pair (last, first) the other way round (and for
     // two disks both ways), the two pairs it starts with, then p with q and each of p and q
     // with each disk of N.
-    auto before = [&](std::size_t i, std::size_t j) {
-      return near_[i].angle < near_[j].angle ||
-             (near_[i].angle == near_[j].angle && near_[i].index < near_[j].index);
-    };
+    // The key as one integer, compared without a branch (the angles are >= 0, and + 0 makes a
+    // -0 a 0, so their bits are in the same order).
+    std::uint64_t* key = key_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      key[i] =
+          std::uint64_t(std::bit_cast<std::uint32_t>(near_[i].angle + 0.0f)) << 32 | near_[i].index;
+    }
     std::size_t s0 = 0, s1 = 0;  // the first and last in sorted order
     for (std::size_t i = 1; i < n; ++i) {
-      if (before(i, s0)) s0 = i;
-      if (before(s1, i)) s1 = i;
+      s0 = key[i] < key[s0] ? i : s0;
+      s1 = key[i] > key[s1] ? i : s1;
     }
     std::uint8_t* A = pa_.data();
     std::uint8_t* B = pb_.data();
@@ -907,12 +911,11 @@ class GridSifter {
     };
     if (n >= 2) push(last, first);
     if (below_pi != n && above_pi != n && n >= 3) push(below_pi, above_pi);
+    const std::size_t wrap = n >= 3 ? (std::min(s0, s1) << 8 | std::max(s0, s1)) : ~std::size_t(0);
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
-        std::size_t a = i, b = j;
-        if (before(j, i)) std::swap(a, b);
-        if (n >= 3 && a == s0 && b == s1) std::swap(a, b);
-        push(a, b);
+        const bool order = (key[i] < key[j]) != ((i << 8 | j) == wrap);
+        push(order ? i : j, order ? j : i);
       }
     }
     push(n, n + 1);
@@ -996,8 +999,18 @@ class GridSifter {
     const double inner = r2_ * (1 - kInsideTolerance);
     const std::uint64_t own = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1;
     for (std::size_t c = 0; c < kept; ++c) {
-      const Pair vx = {cx[c], cx[c]}, vy = {cy[c], cy[c]};
       std::uint64_t covered = 0;
+#if defined(__SSE2__)
+      const __m128d inner2 = _mm_set1_pd(inner);
+      const __m128d vx = _mm_set1_pd(cx[c]), vy = _mm_set1_pd(cy[c]);
+      for (std::size_t i = 0; i < n; i += 2) {
+        const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(X + i));
+        const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(Y + i));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        covered |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(d2, inner2))) << i;
+      }
+#else
+      const Pair vx = {cx[c], cx[c]}, vy = {cy[c], cy[c]};
       for (std::size_t i = 0; i < n; i += 2) {
         Pair kx, ky;
         std::memcpy(&kx, X + i, sizeof kx);
@@ -1006,6 +1019,7 @@ class GridSifter {
         const Mask under = dx * dx + dy * dy < inner;
         covered |= (std::uint64_t(under[0] & 1) | (std::uint64_t(under[1] & 1) << 1)) << i;
       }
+#endif
       if ((covered & own & ~skip[c]) == 0 && !add_corner(cx[c], cy[c])) return false;
     }
     const double extent = len + r_ + tolerance_;
@@ -1211,10 +1225,10 @@ class GridSifter {
   Vec origin_, p_;
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
-  std::vector<double> fx_, fy_;           // find_corners_all: the circles
-  std::vector<std::uint8_t> pa_, pb_;     // ... the pairs of them
-  std::vector<std::uint64_t> cand_skip_;  // ... and each crossing's two circles
-  std::span<Disk> near_;                  // N, in near_storage_
+  std::vector<double> fx_, fy_;                 // find_corners_all: the circles
+  std::vector<std::uint8_t> pa_, pb_;           // ... the pairs of them
+  std::vector<std::uint64_t> cand_skip_, key_;  // ... and each crossing's two circles
+  std::span<Disk> near_;                        // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
   std::vector<Square> squares_, children_;
