@@ -1,6 +1,7 @@
 // Sifting samples of any radii on per-block sample lists, without a triangulation (sift.cpp
 // picks this path when the radii span at most a factor of 64).
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
 
 namespace stipple::sift_detail {
@@ -26,7 +28,9 @@ struct BlockEntry {
 // What the sweep's regions share (see VarSifter::sweep_passes): the samples with their flags,
 // the block lists and the radius bounds.
 struct BlockState {
-  std::vector<Sample> samples;
+  // In huge pages, reserved once for every pass (a fault per 4 KiB page costs microseconds in
+  // a virtual machine, and a reallocation copies and faults again).
+  detail::HugeVector<Sample> samples;
   std::vector<std::uint8_t> alive;
   std::vector<std::uint8_t> now, next;  // dirty in this pass, in the next one
   std::vector<std::uint32_t> deferred;  // 0, or 1 + the order of a deferred visit (this pass)
@@ -67,9 +71,10 @@ class VarSifter {
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
       : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
-    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation in a
-    // sweep of one region (regions reserve ranges of indices, sweep_regions).
-    samples_.reserve(input.size() + input.size() / 2 + 1);
+    // A replacement turns two samples into one: at most n / 2 new ones in a sweep of one
+    // region, and regions reserve ranges of indices of at most their samples + 1 each
+    // (sweep_regions): no reallocation, ever.
+    samples_.reserve(2 * input.size() + kMaxRegions + 1);
     samples_.assign(input.begin(), input.end());
   }
 
@@ -120,7 +125,35 @@ class VarSifter {
     });
     alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
-    for (std::uint32_t i = 0; i < samples_.size(); ++i) insert(i);
+    // The block lists row by row, side by side: each block gets its samples in index order, as
+    // insert() one after the other would give, and the superblock bounds follow.
+    std::vector<std::uint32_t> row_start(rows_ + 1, 0), order(samples_.size());
+    for (const Sample& s : samples_) ++row_start[row_of(s.y) + 1];
+    for (std::size_t cy = 0; cy < rows_; ++cy) row_start[cy + 1] += row_start[cy];
+    {
+      std::vector<std::uint32_t> at(row_start.begin(), row_start.end() - 1);
+      for (std::uint32_t i = 0; i < samples_.size(); ++i) order[at[row_of(samples_[i].y)]++] = i;
+    }
+    tbb::parallel_for(std::size_t(0), rows_, [&](std::size_t cy) {
+      std::vector<std::uint32_t> count(columns_, 0);
+      for (std::uint32_t k = row_start[cy]; k < row_start[cy + 1]; ++k) {
+        ++count[column_of(samples_[order[k]].x)];
+      }
+      for (std::size_t cx = 0; cx < columns_; ++cx) blocks_[cy * columns_ + cx].reserve(count[cx]);
+      for (std::uint32_t k = row_start[cy]; k < row_start[cy + 1]; ++k) {
+        const std::uint32_t i = order[k];
+        const Sample& s = samples_[i];
+        const std::size_t b = cy * columns_ + column_of(s.x);
+        blocks_[b].push_back({s.x, s.y, s.r, i});
+        block_r_[b] = std::max(block_r_[b], s.r);
+      }
+    });
+    for (std::size_t cy = 0; cy < rows_; ++cy) {
+      for (std::size_t cx = 0; cx < columns_; ++cx) {
+        double& sr = super_r_[(cy / kSuper) * scolumns_ + cx / kSuper];
+        sr = std::max(sr, block_r_[cy * columns_ + cx]);
+      }
+    }
     return true;
   }
 
@@ -128,15 +161,20 @@ class VarSifter {
     stats = {};
     stats.points_in = samples_.size();
     // Redundant input samples: only a sample whose centre another disk covers can be one.
-    // Which centres are covered before any drop is found side by side; a drop only uncovers,
-    // so the samples in index order that are still covered and redundant are dropped exactly
-    // as a loop over all of them would.
-    std::vector<std::uint8_t> covered(samples_.size(), 0);
-    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
-      covered[i] = centre_covered(static_cast<std::uint32_t>(i));
-    });
+    // Which samples are covered and redundant before any drop is found side by side; a drop
+    // only uncovers centres and enlarges power cells, so the samples in index order that are
+    // still covered and redundant are dropped exactly as a loop over all of them would.
+    std::vector<std::uint8_t> maybe(samples_.size(), 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        CellScratch scratch;
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          const auto u = static_cast<std::uint32_t>(i);
+                          maybe[i] = centre_covered(u) && redundant(u, scratch);
+                        }
+                      });
     for (std::uint32_t i = 0; i < samples_.size(); ++i) {
-      if (covered[i] && alive_[i] && centre_covered(i) && redundant(i)) drop(i);
+      if (maybe[i] && alive_[i] && centre_covered(i) && redundant(i, cell_)) drop(i);
     }
     if (options_.order == PairOrder::sweep) {
       sweep_passes(stats);
@@ -634,7 +672,12 @@ class VarSifter {
   // Whether i's power cell misses D_i ∩ domain (then the others cover D_i ∩ domain: every point
   // of it lies in the cell of some j with pow_j <= pow_i < 0). Only disks meeting D_i can own a
   // point of D_i; the cell is enlarged a little, so that only a clear miss counts.
-  bool redundant(std::uint32_t i) {
+  struct CellScratch {
+    std::vector<Vec> poly, clip_out;
+    std::vector<double> side;
+  };
+  bool redundant(std::uint32_t i, CellScratch& scratch) const {
+    std::vector<Vec>& poly_ = scratch.poly;
     const Sample& s = samples_[i];
     const double r = s.r, slack = 1e-7 * r * r;
     poly_.clear();
@@ -648,7 +691,8 @@ class VarSifter {
       const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
       if (d2 >= (r + e.r) * (r + e.r)) return;
       // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
-      clip_convex(poly_, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, side_, clip_out_);
+      clip_convex(poly_, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, scratch.side,
+                  scratch.clip_out);
       empty = poly_.empty();
     });
     if (empty) return true;
@@ -1015,7 +1059,7 @@ class VarSifter {
     // A centre the new disk covers may have become redundant.
     for (const Disk& k : near_) {
       const double dx = k.x + origin_.x - o.x, dy = k.y + origin_.y - o.y;
-      if (dx * dx + dy * dy < r * r && alive_[k.index] && redundant(k.index)) drop(k.index);
+      if (dx * dx + dy * dy < r * r && alive_[k.index] && redundant(k.index, cell_)) drop(k.index);
     }
     return true;
   }
@@ -1027,7 +1071,7 @@ class VarSifter {
   // Shared by the copies that sweep the regions: a copy binds these references to the same
   // state and has scratch, random numbers and counters of its own.
   std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();
-  std::vector<Sample>& samples_ = state_->samples;
+  detail::HugeVector<Sample>& samples_ = state_->samples;
   std::vector<std::uint8_t>& alive_ = state_->alive;
   std::size_t dropped_ = 0;
   double rmax_ = 0, block_ = 1, inv_block_ = 1;
@@ -1078,8 +1122,7 @@ class VarSifter {
   }
 
   // Scratch.
-  std::vector<Vec> poly_, clip_out_;
-  std::vector<double> side_;
+  CellScratch cell_;
   Vec origin_;
   Disk dp_{}, dq_{};
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;

@@ -104,7 +104,7 @@ inline void clip_convex(std::vector<Vec>& poly, double ax, double ay, double b,
 // strips of `strip` (one strip after the other: a sweep over the whole height jumps across
 // the domain from one pair to the next, a cache miss for every vertex it touches; a strip
 // keeps the front, and so the density, the same), or at random.
-inline void order_pairs(std::vector<PairKey>& pairs, const std::vector<Sample>& samples,
+inline void order_pairs(std::vector<PairKey>& pairs, std::span<const Sample> samples,
                         const SiftOptions& options, double strip, double width, std::size_t pass) {
   auto by_key = [](const PairKey& a, const PairKey& b) {
     if (a.key != b.key) return a.key < b.key;
