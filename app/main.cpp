@@ -11,10 +11,12 @@
 #include <tbb/global_control.h>
 
 #include "command.hpp"
+#include "memory_policy.hpp"
 #include "stipple/sampling/types.hpp"
 
 int main(int argc, char** argv) {
   using namespace stipple::app;
+  use_fast_heap(256ul << 20);
   CLI::App app{"stipple: turns photographs into stipple art (sifted maximal Poisson disks)",
                "stipple"};
   app.require_subcommand(1);
