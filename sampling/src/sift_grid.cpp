@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -43,16 +44,37 @@ namespace {
 // The sweep rejects most pairs before it gathers N, from corners of the void it knows already:
 // the "private corners" of p and of q (see below), cached while the sweep passes them.
 
+// The input, read in place, followed by the samples the sifter adds (a copy of the input
+// would cost as much again in fresh pages as the grid's first pass reads).
+class SampleStore {
+ public:
+  explicit SampleStore(std::span<const Sample> input) : input_(input) {
+    // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
+    added_.reserve(input.size() / 2 + 1);
+  }
+  std::size_t size() const { return input_.size() + added_.size(); }
+  const Sample& operator[](std::size_t i) const {
+    return i < input_.size() ? input_[i] : added_[i - input_.size()];
+  }
+  const Sample& back() const { return added_.back(); }  // only after a push_back
+  void push_back(const Sample& s) { added_.push_back(s); }
+  std::span<const Sample> input() const { return input_; }
+  std::span<const Sample> added() const { return added_; }
+
+ private:
+  std::span<const Sample> input_;
+  detail::HugeVector<Sample> added_;
+};
+
 class GridSifter {
  public:
-  GridSifter(detail::HugeVector<Sample>&& samples, double r, Domain domain,
-             const SiftOptions& options)
+  GridSifter(std::span<const Sample> samples, double r, Domain domain, const SiftOptions& options)
       : options_(options),
         domain_(domain),
         rng_(options.seed),
         r_(r),
         r2_(r * r),
-        samples_(std::move(samples)) {
+        samples_(samples) {
     reach2_ = 4 * r2_ * (1 - kCoverMargin);
     // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
     // from any o inside D_p ∪ D_q.
@@ -100,10 +122,11 @@ class GridSifter {
     const double cells = double(columns_) * double(rows_);
     if (cells > 64.0 * double(samples_.size()) + 4096 || cells >= double(kNoIndex)) return false;
     grid_.assign(columns_ * rows_, Slot{});
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
+    const std::span<const Sample> input = samples_.input();
+    for (std::size_t i = 0; i < input.size(); ++i) {
+      Slot& s = grid_[cell_of(input[i].x, input[i].y)];
       if (s.index != kNoIndex) return false;
-      s = {samples_[i].x, samples_[i].y, static_cast<std::uint32_t>(i), 1, 0};
+      s = {input[i].x, input[i].y, static_cast<std::uint32_t>(i), 1, 0};
     }
     const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
     words_per_column_ = (strip_rows_ + 63) / 64;
@@ -116,10 +139,10 @@ class GridSifter {
     }
     dirty_bits_.assign(strips * columns_ * words_per_column_, 0);
     next_bits_.assign(dirty_bits_.size(), 0);
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      mark(dirty_bits_, cell_of(samples_[i].x, samples_[i].y));
+    for (std::size_t i = 0; i < input.size(); ++i) {
+      mark(dirty_bits_, cell_of(input[i].x, input[i].y));
     }
-    alive_.reserve(samples_.capacity());
+    alive_.reserve(input.size() + input.size() / 2 + 1);
     alive_.assign(samples_.size(), 1);
     return true;
   }
@@ -169,8 +192,12 @@ class GridSifter {
     std::vector<Sample> out;
     out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
     detail::advise_huge_pages(out.data(), out.capacity() * sizeof(Sample));
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (alive_[i]) out.push_back(samples_[i]);
+    const std::span<const Sample> input = samples_.input(), added = samples_.added();
+    for (std::size_t i = 0; i < input.size(); ++i) {
+      if (alive_[i]) out.push_back(input[i]);
+    }
+    for (std::size_t i = 0; i < added.size(); ++i) {
+      if (alive_[input.size() + i]) out.push_back(added[i]);
     }
     stats.points_out = out.size();
     if (options_.progress) options_.progress(1.0);
@@ -581,7 +608,8 @@ class GridSifter {
 
   // One sweep: every dirty sample in sweep order, with its partners that are clean or come
   // later in the sweep (a pair of two dirty samples is tried once, from the first).
-  void sweep_pass(SiftStats& stats) {
+  // Not inlined into run(): there GCC compiles the sweep's loops a third slower.
+  __attribute__((noinline)) void sweep_pass(SiftStats& stats) {
     const std::size_t strips = (rows_ + strip_rows_ - 1) / strip_rows_;
     std::size_t visited = 0;
     for (std::size_t strip = 0; strip < strips; ++strip) {
@@ -1199,7 +1227,7 @@ class GridSifter {
   std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
   // The grid is scanned a few rows at a time, 40 kB apart at a million points: in huge pages,
   // a scan misses the TLB far less, and filling them faults once per 2 MiB.
-  detail::HugeVector<Sample> samples_;
+  SampleStore samples_;
   detail::HugeVector<Slot> grid_;
   std::vector<std::uint8_t> alive_;
   std::vector<std::uint64_t> dirty_bits_, next_bits_;  // see mark()
@@ -1239,11 +1267,7 @@ class GridSifter {
 
 bool sift_on_grid(std::span<const Sample> samples, double r, Domain domain,
                   const SiftOptions& options, std::vector<Sample>& out, SiftStats& stats) {
-  // A replacement turns two samples into one: at most n / 2 new ones, no reallocation.
-  detail::HugeVector<Sample> copy;
-  copy.reserve(samples.size() + samples.size() / 2 + 1);
-  copy.assign(samples.begin(), samples.end());
-  GridSifter grid(std::move(copy), r, domain, options);
+  GridSifter grid(samples, r, domain, options);
   if (!grid.build()) return false;
   out = grid.run(stats);
   stats.method = SiftMethod::grid;
