@@ -111,6 +111,8 @@ class GridSifter {
       cand_x_.resize(cand_skip_.size());
       cand_y_.resize(cand_skip_.size());
     }
+    priv_x_.resize(cand_x_.size());
+    priv_y_.resize(cand_x_.size());
     pc_cache_.resize(16 * 64);
     inv_r_ = 1 / r;
     pc_reach2_ = 4 * r2_ * (1 + 1e-6);
@@ -442,10 +444,13 @@ class GridSifter {
       cands += x1 * x1 + y1 * y1 <= kInside;
     }
     // ... that no other disk covers, in the domain.
-    std::uint16_t count = 0;
-    const Domain domain = domain_;
+    // (Branch-free too; the first kMaxPrivate of them are kept.)
+    std::size_t count = 0;
+    const double width = domain_.width, height = domain_.height;
     const double r = r_;
-    for (std::size_t c = 0; c < cands && count < kMaxPrivate; ++c) {
+    float* px = priv_x_.data();
+    float* py = priv_y_.data();
+    for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
       const Pair vx = {x, x}, vy = {y, y};
@@ -457,12 +462,16 @@ class GridSifter {
         const Pair dx = vx - kx, dy = vy - ky;
         under -= dx * dx + dy * dy < kClear;
       }
-      if (under[0] + under[1] > 2 || !domain.contains(wx + x * r, wy + y * r)) continue;
-      e.x[count] = static_cast<float>(x);
-      e.y[count] = static_cast<float>(y);
-      ++count;
+      const double gx = wx + x * r, gy = wy + y * r;  // in the domain (Domain::contains)
+      const bool in = (gx >= 0) & (gy >= 0) & (gx <= width) & (gy <= height);
+      px[count] = static_cast<float>(x);
+      py[count] = static_cast<float>(y);
+      count += (under[0] + under[1] <= 2) & in;
     }
-    e.count = count;
+    count = std::min<std::size_t>(count, kMaxPrivate);
+    std::memcpy(e.x, px, count * sizeof(float));
+    std::memcpy(e.y, py, count * sizeof(float));
+    e.count = static_cast<std::uint16_t>(count);
     e.complete = 1;
   }
 
@@ -887,7 +896,8 @@ class GridSifter {
   // the judge that use them.
   bool find_corners_all() {
     const std::size_t n = near_.size();
-    if (n + 2 > 64) return find_corners();  // the coverage masks below have 64 bits
+    soa_ = n + 2 <= 64;
+    if (!soa_) return find_corners();  // the coverage masks below have 64 bits
     const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
     const double ux = p_.x / len, uy = p_.y / len;
     // find_corners' angular order, and its first pairs, picked before its sort.
@@ -1066,21 +1076,45 @@ class GridSifter {
       if (px * px + py * py >= r2_ && qx * qx + qy * qy >= r2_) return 0;
     }
     const double limit = r2_ * (1 - kCoverMargin);
-    // The hull's corners (some of corners_) first: a failing o fails on one of them.
-    for (const Vec& c : hull_) {
-      const double dx = c.x - o.x, dy = c.y - o.y;
-      if (dx * dx + dy * dy >= limit) return 0;
-    }
     const double apart = r2_ * (1 + kConflictMargin);
-    for (const Disk& k : near_) {
-      const double dx = o.x - k.x, dy = o.y - k.y;
-      if (dx * dx + dy * dy < apart) return 0;
-    }
     double worst = 0;
-    for (const Vec& c : corners_) {
-      const double dx = c.x - o.x, dy = c.y - o.y;
-      worst = std::max(worst, dx * dx + dy * dy);
+#if defined(__SSE2__)
+    if (soa_) {
+      // Without a branch per disk or corner (the outcomes are random); o fails if it is in
+      // a disk of N or too far from a corner (the hull's are among them), in any order.
+      const __m128d vx = _mm_set1_pd(o.x), vy = _mm_set1_pd(o.y);
+      std::uint64_t inside = 0;
+      const std::size_t n = near_.size();
+      for (std::size_t i = 0; i < n; i += 2) {
+        const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(fx_.data() + i));
+        const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(fy_.data() + i));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(d2, _mm_set1_pd(apart)))) << i;
+      }
+      // (fx_[n] may be p's centre: not a disk of N.)
+      if ((inside & ((std::uint64_t(1) << n) - 1)) != 0) return 0;
+      for (const Vec& c : corners_) {
+        const double dx = c.x - o.x, dy = c.y - o.y;
+        worst = std::max(worst, dx * dx + dy * dy);
+      }
       if (worst >= limit) return 0;
+    } else
+#endif
+    {
+      // The hull's corners (some of corners_) first: a failing o fails on one of them.
+      for (const Vec& c : hull_) {
+        const double dx = c.x - o.x, dy = c.y - o.y;
+        if (dx * dx + dy * dy >= limit) return 0;
+      }
+      for (const Disk& k : near_) {
+        const double dx = o.x - k.x, dy = o.y - k.y;
+        if (dx * dx + dy * dy < apart) return 0;
+      }
+      for (const Vec& c : corners_) {
+        const double dx = c.x - o.x, dy = c.y - o.y;
+        worst = std::max(worst, dx * dx + dy * dy);
+        if (worst >= limit) return 0;
+      }
     }
     // The farthest point of each circle from o is more than r away: none may be in the void.
     auto far_in_void = [&](double cx, double cy, std::uint32_t index, std::size_t start) {
@@ -1101,6 +1135,36 @@ class GridSifter {
     const double x1 = x0 + side, y1 = y0 + side;
     if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
     const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
+#if defined(__SSE2__)
+    if (soa_) {
+      // The same tests without a branch per corner or disk (the outcomes are random). Only
+      // dx * dx counts, so a max giving a -0 for a 0 changes nothing.
+      const __m128d l0 = _mm_set_pd(ly0, lx0), l1 = _mm_set_pd(ly1, lx1);
+      const __m128d zero = _mm_setzero_pd();
+      bool fail = false;
+      for (const Vec& c : hull_) {
+        const __m128d cv = _mm_loadu_pd(&c.x);
+        __m128d d = _mm_max_pd(_mm_max_pd(_mm_sub_pd(l0, cv), zero), _mm_sub_pd(cv, l1));
+        d = _mm_mul_pd(d, d);
+        fail |= _mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d)) >= r2_;
+      }
+      const __m128d sign = _mm_set1_pd(-0.0);
+      const __m128d vx0 = _mm_set1_pd(lx0), vx1 = _mm_set1_pd(lx1);
+      const __m128d vy0 = _mm_set1_pd(ly0), vy1 = _mm_set1_pd(ly1), r2 = _mm_set1_pd(r2_);
+      const std::size_t n = near_.size();
+      std::uint64_t inside = 0;
+      for (std::size_t i = 0; i < n; i += 2) {
+        const __m128d kx = _mm_loadu_pd(fx_.data() + i), ky = _mm_loadu_pd(fy_.data() + i);
+        const __m128d fx = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vx0, kx)),
+                                      _mm_andnot_pd(sign, _mm_sub_pd(vx1, kx)));
+        const __m128d fy = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vy0, ky)),
+                                      _mm_andnot_pd(sign, _mm_sub_pd(vy1, ky)));
+        const __m128d f2 = _mm_add_pd(_mm_mul_pd(fx, fx), _mm_mul_pd(fy, fy));
+        inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(f2, r2))) << i;
+      }
+      return !fail && (inside & ((std::uint64_t(1) << n) - 1)) == 0;
+    }
+#endif
     for (const Vec& c : hull_) {
       const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
       const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
@@ -1244,6 +1308,7 @@ class GridSifter {
   Neighbours nb_u_, nb_v_;  // u's (sweep_partners) and a partner's (gather_neighbours)
   std::vector<std::uint16_t> pair_i_, pair_j_;  // compute_private's scratch
   std::vector<double> cand_x_, cand_y_;
+  std::vector<float> priv_x_, priv_y_;
   std::vector<PrivateCorners> pc_cache_;
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
@@ -1253,6 +1318,7 @@ class GridSifter {
   Vec origin_, p_;
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
   std::vector<Disk> near_storage_;
+  bool soa_ = false;  // whether fx_, fy_ hold N (the vector loops of judge and square_survives)
   std::vector<double> fx_, fy_;                 // find_corners_all: the circles
   std::vector<std::uint8_t> pa_, pb_;           // ... the pairs of them
   std::vector<std::uint64_t> cand_skip_, key_;  // ... and each crossing's two circles
