@@ -1036,6 +1036,7 @@ class GridSifter {
     // ... and strictly inside no disk of N but theirs (two disks at a time, to the far point).
     const double inner = r2_ * (1 - kInsideTolerance);
     const std::uint64_t own = n == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << n) - 1;
+    std::size_t corners = 0;  // those in the void, compacted in place
     for (std::size_t c = 0; c < kept; ++c) {
       std::uint64_t covered = 0;
 #if defined(__SSE2__)
@@ -1058,7 +1059,45 @@ class GridSifter {
         covered |= (std::uint64_t(under[0] & 1) | (std::uint64_t(under[1] & 1) << 1)) << i;
       }
 #endif
-      if ((covered & own & ~skip[c]) == 0 && !add_corner(cx[c], cy[c])) return false;
+      cx[corners] = cx[c];
+      cy[corners] = cy[c];
+      corners += (covered & own & ~skip[c]) == 0;
+    }
+    // Whether two of them, or one and p's or q's centre, are too far apart (add_corner's
+    // test, for every pair at once: p and q follow the corners, and p again as padding).
+    cx[corners] = cx[corners + 2] = p_.x;
+    cy[corners] = cy[corners + 2] = p_.y;
+    cx[corners + 1] = -p_.x;
+    cy[corners + 1] = -p_.y;
+    {
+      int far = 0;
+#if defined(__SSE2__)
+      const __m128d reach2 = _mm_set1_pd(reach2_);
+      for (std::size_t i = 0; i < corners; ++i) {
+        const __m128d vx = _mm_set1_pd(cx[i]), vy = _mm_set1_pd(cy[i]);
+        for (std::size_t j = i + 1; j < corners + 2; j += 2) {
+          const __m128d dx = _mm_sub_pd(_mm_loadu_pd(cx + j), vx);
+          const __m128d dy = _mm_sub_pd(_mm_loadu_pd(cy + j), vy);
+          const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+          far |= _mm_movemask_pd(_mm_cmpge_pd(d2, reach2));
+        }
+      }
+#else
+      for (std::size_t i = 0; i < corners; ++i) {
+        for (std::size_t j = i + 1; j < corners + 2; ++j) {
+          const double dx = cx[j] - cx[i], dy = cy[j] - cy[i];
+          far |= dx * dx + dy * dy >= reach2_;
+        }
+      }
+#endif
+      if (far) return false;
+    }
+    for (std::size_t c = 0; c < corners; ++c) {
+      corners_.push_back({cx[c], cy[c]});
+      box_x0_ = std::min(box_x0_, cx[c]);
+      box_x1_ = std::max(box_x1_, cx[c]);
+      box_y0_ = std::min(box_y0_, cy[c]);
+      box_y1_ = std::max(box_y1_, cy[c]);
     }
     const double extent = len + r_ + tolerance_;
     if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
