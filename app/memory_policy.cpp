@@ -3,7 +3,8 @@
 #include <cstdint>
 #include <cstdlib>
 
-#if defined(__linux__) && defined(__GLIBC__)
+#if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define STIPPLE_GLIBC_HEAP 1
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -12,7 +13,7 @@
 namespace stipple::app {
 
 void use_fast_heap(unsigned long huge_bytes) {
-#if defined(__linux__) && defined(__GLIBC__)
+#if defined(STIPPLE_GLIBC_HEAP)  // not under AddressSanitizer, whose allocator this is not
   // One arena: worker threads' blocks come from the heap advised below, not from arenas of
   // their own in 4 KiB pages.
   mallopt(M_ARENA_MAX, 1);
