@@ -7,6 +7,9 @@
 #include <future>
 #include <numbers>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "command.hpp"
 #include "stipple/renderer/pen_order.hpp"
 #include "stipple/renderer/writers.hpp"
@@ -185,7 +188,13 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
   // their coverage is the same in every tone and only size_by_tone can carry it.
   if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
     toned = gray;
-    for (float& v : toned.values) v = float(sizing::linear_to_srgb(v));
+    // A pow per pixel: side by side (each value on its own, so the same for any thread count).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, toned.values.size(), 1 << 14),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          toned.values[i] = float(sizing::linear_to_srgb(toned.values[i]));
+                        }
+                      });
     toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
   }
   const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
