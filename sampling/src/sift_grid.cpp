@@ -342,8 +342,8 @@ class GridSifter {
   // than in_void's, and nearly tangent circles, whose crossings are ill-conditioned, are left
   // out. (Crossings with w's own circle are never private in a maximal sample: the others
   // cover that circle.)
-  static constexpr int kMaxPrivate = 12;
-  static constexpr double kFar = 1e9;  // in units of r
+  static constexpr int kMaxPrivate = 12;  // a multiple of 4 (the vector loops)
+  static constexpr double kFar = 1e9;     // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
   static constexpr float kApart = 4 * (1 + 1e-5f);
   struct PrivateCorners {
@@ -352,7 +352,7 @@ class GridSifter {
     // All of them (up to kMaxPrivate), or what was left of them after a replacement nearby
     // (those still private: a subset, so still sound, but perhaps too few to reject).
     std::uint16_t complete = 0;
-    float x[kMaxPrivate], y[kMaxPrivate];  // relative to the sample, in units of r
+    float x[kMaxPrivate] = {}, y[kMaxPrivate] = {};  // relative to the sample, in units of r
   };
   // Two doubles, for the loops the compiler does not vectorize by itself.
   using Pair = double __attribute__((vector_size(16)));
@@ -554,12 +554,26 @@ class GridSifter {
   bool far_from_centre(const Slot& u, const PrivateCorners& pu, const Slot& v) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
+#if defined(__SSE2__)
+    // Four at a time, over all kMaxPrivate slots (those past count are finite floats: the
+    // cache starts zeroed), masked to count.
+    const __m128 vx = _mm_set1_ps(dx), vy = _mm_set1_ps(dy), apart = _mm_set1_ps(kApart);
+    int far = 0;
+    for (int i = 0; i < kMaxPrivate; i += 4) {
+      const __m128 x = _mm_sub_ps(_mm_loadu_ps(pu.x + i), vx);
+      const __m128 y = _mm_sub_ps(_mm_loadu_ps(pu.y + i), vy);
+      const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
+      far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << i;
+    }
+    return (far & ((1 << pu.count) - 1)) != 0;
+#else
     bool far = false;
     for (std::uint32_t i = 0; i < pu.count; ++i) {
       const float x = pu.x[i] - dx, y = pu.y[i] - dy;
       far |= x * x + y * y >= kApart;
     }
     return far;
+#endif
   }
 
   // Whether a private corner of u and one of v are 2 r apart.
@@ -567,6 +581,24 @@ class GridSifter {
                      const PrivateCorners& pv) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
+#if defined(__SSE2__)
+    const __m128 apart = _mm_set1_ps(kApart);
+    __m128 vx[kMaxPrivate / 4], vy[kMaxPrivate / 4];
+    for (int j = 0; j < kMaxPrivate / 4; ++j) {
+      vx[j] = _mm_loadu_ps(pv.x + 4 * j);
+      vy[j] = _mm_loadu_ps(pv.y + 4 * j);
+    }
+    int far = 0;
+    for (std::uint32_t i = 0; i < pu.count; ++i) {
+      const __m128 ox = _mm_set1_ps(dx - pu.x[i]), oy = _mm_set1_ps(dy - pu.y[i]);
+      for (int j = 0; j < kMaxPrivate / 4; ++j) {
+        const __m128 x = _mm_add_ps(ox, vx[j]), y = _mm_add_ps(oy, vy[j]);
+        const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
+        far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << (4 * j);
+      }
+    }
+    return (far & ((1 << pv.count) - 1)) != 0;
+#else
     bool far = false;
     for (std::uint32_t i = 0; i < pu.count; ++i) {
       const float ox = dx - pu.x[i], oy = dy - pu.y[i];
@@ -576,6 +608,7 @@ class GridSifter {
       }
     }
     return far;
+#endif
   }
 
   // Whether the private corners reject (u, v), u's in pu_ (from the cache entry eu, with its
