@@ -3,6 +3,7 @@
 // and astronaut.png, and pen travel in Hilbert order against random order.
 // Runs the real binary (STIPPLE_BINARY); needs oiiotool (openimageio-tools) for the 24 MP input.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -96,19 +97,21 @@ int main() {
   fs::create_directories(tmp);
   auto q = [](const fs::path& p) { return "'" + p.string() + "'"; };
 
-  // 1. 512 x 512 to PNG + SVG + PDF, best of 3 (the machine is shared).
+  // 1. 512 x 512 to PNG + SVG + PDF, 5 runs: the best and the median (the machine is shared).
   {
-    double best = 1e9;
-    std::string summary;
-    for (int i = 0; i < 3; ++i) {
-      best = std::min(best, run("render " + q(images / "camera.png") + " -o " +
-                                    q(tmp / "cam.png") + " -o " + q(tmp / "cam.svg") + " -o " +
-                                    q(tmp / "cam.pdf") + " -v",
-                                &summary));
+    std::vector<double> times;
+    std::string summary, best_summary;
+    for (int i = 0; i < 5; ++i) {
+      times.push_back(run("render " + q(images / "camera.png") + " -o " + q(tmp / "cam.png") +
+                              " -o " + q(tmp / "cam.svg") + " -o " + q(tmp / "cam.pdf") + " -v",
+                          &summary));
+      if (times.back() == *std::min_element(times.begin(), times.end())) best_summary = summary;
     }
-    std::printf("512x512 camera.png -> PNG+SVG+PDF (default 200 mm, 300 dpi): %.3f s wall "
-                "(best of 3)\n  %s",
-                best, summary.c_str());
+    std::sort(times.begin(), times.end());
+    std::printf(
+        "512x512 camera.png -> PNG+SVG+PDF (default 200 mm, 300 dpi): %.3f s wall "
+        "(best of 5; median %.3f s)\n  %s",
+        times.front(), times[times.size() / 2], best_summary.c_str());
   }
 
   // 2. Tone error: render at the photo's own pixel grid, blur both (sigma 2 px), compare.
@@ -150,18 +153,18 @@ int main() {
   {
     const fs::path big = tmp / "24mp.jpg";
     if (!fs::exists(big)) {
-      const std::string make = "oiiotool " + q(images / "hubble_deep_field.jpg") +
-                               " --resize 6000x4000 -o " + q(big);
+      const std::string make =
+          "oiiotool " + q(images / "hubble_deep_field.jpg") + " --resize 6000x4000 -o " + q(big);
       if (std::system(make.c_str()) != 0) {
         std::fprintf(stderr, "oiiotool failed\n");
         return 1;
       }
     }
     std::string summary;
-    const double seconds = run("render " + q(big) + " -o " + q(tmp / "a3.png") + " -o " +
-                                   q(tmp / "a3.svg") + " -o " + q(tmp / "a3.pdf") +
-                                   " --size 420x297mm --dpi 300 -v",
-                               &summary);
+    const double seconds =
+        run("render " + q(big) + " -o " + q(tmp / "a3.png") + " -o " + q(tmp / "a3.svg") + " -o " +
+                q(tmp / "a3.pdf") + " --size 420x297mm --dpi 300 -v",
+            &summary);
     std::printf("24 MP (6000x4000) -> A3 landscape at 300 dpi, PNG+SVG+PDF: %.2f s wall\n  %s",
                 seconds, summary.c_str());
   }
