@@ -845,15 +845,15 @@ class GridSifter {
     return true;
   }
 
-  // Every corner of the void (see above); false as soon as two are too far apart. First the
-  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
-  // void's far ends, where about 9 in 10 pairs are rejected), then everything else.
-  bool find_corners() {
+  // The pseudo-angle of every disk of N about the midpoint, from the axis through p and q, and
+  // the disks at both ends of that order and on both sides of angle 2 (n where there is none).
+  struct AxisEnds {
+    std::size_t first, last, below_pi, above_pi;
+  };
+  AxisEnds angles_about_axis() {
     const std::size_t n = near_.size();
     const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
     const double ux = p_.x / len, uy = p_.y / len;
-    // The pairs of angular neighbours across the axis, at both ends, before any sorting: they
-    // reject about 6 in 10 pairs.
     std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
     for (std::size_t i = 0; i < n; ++i) {
       Disk& k = near_[i];
@@ -863,6 +863,18 @@ class GridSifter {
       if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
       if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
     }
+    return {first, last, below_pi, above_pi};
+  }
+
+  // Every corner of the void (see above); false as soon as two are too far apart. First the
+  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
+  // void's far ends, where about 9 in 10 pairs are rejected), then everything else.
+  bool find_corners() {
+    const std::size_t n = near_.size();
+    // The pairs of angular neighbours across the axis, at both ends, before any sorting: they
+    // reject about 6 in 10 pairs.
+    const auto [first, last, below_pi, above_pi] = angles_about_axis();
+    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
     std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
     if (n >= 2) {
       done[0][0] = near_[last].index;
@@ -931,18 +943,9 @@ class GridSifter {
     const std::size_t n = near_.size();
     soa_ = n + 2 <= 64;
     if (!soa_) return find_corners();  // the coverage masks below have 64 bits
-    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
-    const double ux = p_.x / len, uy = p_.y / len;
     // find_corners' angular order, and its first pairs, picked before its sort.
-    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
-    for (std::size_t i = 0; i < n; ++i) {
-      Disk& k = near_[i];
-      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
-      if (k.angle < near_[first].angle) first = i;
-      if (k.angle > near_[last].angle) last = i;
-      if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
-      if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
-    }
+    const auto [first, last, below_pi, above_pi] = angles_about_axis();
+    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
     // The circles: N's (0 to n - 1), p's (n) and q's (n + 1), and a far point after them.
     double* X = fx_.data();
     double* Y = fy_.data();
