@@ -21,6 +21,27 @@
 namespace stipple::sift_detail {
 namespace {
 
+#if defined(__SSE2__)
+// The crossings of two pairs of circles at once, from the first circles' centres (ax, ay), the
+// offsets (ex, ey) to the second ones' and h, the half chord over the distance: each pair's
+// point left of the line between the centres in x0, y0, the other one in x1, y1.
+struct Crossings {
+  alignas(16) double x0[2], y0[2], x1[2], y1[2];
+};
+inline Crossings crossings_of(__m128d ax, __m128d ay, __m128d ex, __m128d ey, __m128d h) {
+  const __m128d half = _mm_set1_pd(0.5);
+  const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
+  const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
+  const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
+  Crossings c;
+  _mm_store_pd(c.x0, _mm_sub_pd(mx, hy));
+  _mm_store_pd(c.y0, _mm_add_pd(my, hx));
+  _mm_store_pd(c.x1, _mm_add_pd(mx, hy));
+  _mm_store_pd(c.y1, _mm_sub_pd(my, hx));
+  return c;
+}
+#endif
+
 // --- constant radius: a grid instead of the triangulation ------------------------------------
 //
 // When every disk has the same radius r (the field is constant and so are the input's radii),
@@ -410,15 +431,8 @@ class GridSifter {
       const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
       const __m128d h =
           _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
-      const __m128d half = _mm_set1_pd(0.5);
-      const __m128d mx = _mm_add_pd(xi, _mm_mul_pd(half, ex));
-      const __m128d my = _mm_add_pd(yi, _mm_mul_pd(half, ey));
-      const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
-      alignas(16) double x0[2], y0[2], x1[2], y1[2];
-      _mm_store_pd(x0, _mm_sub_pd(mx, hy));
-      _mm_store_pd(y0, _mm_add_pd(my, hx));
-      _mm_store_pd(x1, _mm_add_pd(mx, hy));
-      _mm_store_pd(y1, _mm_sub_pd(my, hx));
+      const Crossings c = crossings_of(xi, yi, ex, ey, h);
+      const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       for (int l = 0; l < 2; ++l) {
         cx[cands] = x0[l];
         cy[cands] = y0[l];
@@ -1021,7 +1035,6 @@ class GridSifter {
     std::size_t k = 0;
 #if defined(__SSE2__)
     const __m128d r2 = _mm_set1_pd(r2_), quarter = _mm_set1_pd(0.25), zero = _mm_setzero_pd();
-    const __m128d half = _mm_set1_pd(0.5);
     for (; k + 1 < crossing; k += 2) {
       const std::size_t a0 = A[k], b0 = B[k], a1 = A[k + 1], b1 = B[k + 1];
       const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
@@ -1030,14 +1043,8 @@ class GridSifter {
       const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
       // std::max(0.0, v) is v when 0 < v, else 0 (NaN too): _mm_max_pd(v, 0) likewise.
       const __m128d h = _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
-      const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
-      const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
-      const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
-      alignas(16) double x0[2], y0[2], x1[2], y1[2];
-      _mm_store_pd(x0, _mm_sub_pd(mx, hy));
-      _mm_store_pd(y0, _mm_add_pd(my, hx));
-      _mm_store_pd(x1, _mm_add_pd(mx, hy));
-      _mm_store_pd(y1, _mm_sub_pd(my, hx));
+      const Crossings c = crossings_of(ax, ay, ex, ey, h);
+      const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       emit(x0[0], y0[0], a0, b0);
       emit(x1[0], y1[0], a0, b0);
       emit(x0[1], y0[1], a1, b1);
