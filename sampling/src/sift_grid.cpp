@@ -22,13 +22,19 @@ namespace stipple::sift_detail {
 namespace {
 
 #if defined(__SSE2__)
-// The crossings of two pairs of circles at once, from the first circles' centres (ax, ay), the
-// offsets (ex, ey) to the second ones' and h, the half chord over the distance: each pair's
-// point left of the line between the centres in x0, y0, the other one in x1, y1.
+// The crossings of two pairs of circles at once, (a0, b0) and (a1, b1), centres in X and Y:
+// h_of(d2) is the half chord over the distance for the squared distances d2. Each pair's point
+// left of the line from a to b in x0, y0, the other one in x1, y1.
 struct Crossings {
   alignas(16) double x0[2], y0[2], x1[2], y1[2];
 };
-inline Crossings crossings_of(__m128d ax, __m128d ay, __m128d ex, __m128d ey, __m128d h) {
+template <class HalfChord>
+Crossings crossings_of(const double* X, const double* Y, std::size_t a0, std::size_t b0,
+                       std::size_t a1, std::size_t b1, HalfChord&& h_of) {
+  const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
+  const __m128d ex = _mm_sub_pd(_mm_set_pd(X[b1], X[b0]), ax);
+  const __m128d ey = _mm_sub_pd(_mm_set_pd(Y[b1], Y[b0]), ay);
+  const __m128d h = h_of(_mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)));
   const __m128d half = _mm_set1_pd(0.5);
   const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
   const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
@@ -424,14 +430,9 @@ class GridSifter {
 #if defined(__SSE2__)
     // Two pairs at a time (the square roots and divisions dominate).
     for (; k + 1 < pairs; k += 2) {
-      const std::size_t i0 = pi[k], j0 = pj[k], i1 = pi[k + 1], j1 = pj[k + 1];
-      const __m128d xi = _mm_set_pd(nx[i1], nx[i0]), yi = _mm_set_pd(ny[i1], ny[i0]);
-      const __m128d ex = _mm_sub_pd(_mm_set_pd(nx[j1], nx[j0]), xi);
-      const __m128d ey = _mm_sub_pd(_mm_set_pd(ny[j1], ny[j0]), yi);
-      const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
-      const __m128d h =
-          _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
-      const Crossings c = crossings_of(xi, yi, ex, ey, h);
+      const Crossings c = crossings_of(nx, ny, pi[k], pj[k], pi[k + 1], pj[k + 1], [](__m128d d2) {
+        return _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
+      });
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       for (int l = 0; l < 2; ++l) {
         cx[cands] = x0[l];
@@ -1037,13 +1038,10 @@ class GridSifter {
     const __m128d r2 = _mm_set1_pd(r2_), quarter = _mm_set1_pd(0.25), zero = _mm_setzero_pd();
     for (; k + 1 < crossing; k += 2) {
       const std::size_t a0 = A[k], b0 = B[k], a1 = A[k + 1], b1 = B[k + 1];
-      const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
-      const __m128d ex = _mm_sub_pd(_mm_set_pd(X[b1], X[b0]), ax);
-      const __m128d ey = _mm_sub_pd(_mm_set_pd(Y[b1], Y[b0]), ay);
-      const __m128d d2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
       // std::max(0.0, v) is v when 0 < v, else 0 (NaN too): _mm_max_pd(v, 0) likewise.
-      const __m128d h = _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
-      const Crossings c = crossings_of(ax, ay, ex, ey, h);
+      const Crossings c = crossings_of(X, Y, a0, b0, a1, b1, [&](__m128d d2) {
+        return _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
+      });
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       emit(x0[0], y0[0], a0, b0);
       emit(x1[0], y1[0], a0, b0);
