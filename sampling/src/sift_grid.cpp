@@ -314,40 +314,23 @@ class GridSifter {
   // into nb_u_): those within 2 r, clean or later in the sweep (strips of strip_rows_ rows
   // bottom to top, each swept column by column from left to right, each column bottom to top).
   void sweep_partners(const Slot& u, std::size_t ucx, std::size_t ucy) {
-    const double reach = 2 * r_ * (1 + 2e-6);
-    const std::size_t cx0 = column_of(u.x - reach), cx1 = column_of(u.x + reach);
-    const std::size_t cy0 = row_of(u.y - reach), cy1 = row_of(u.y + reach);
     const std::size_t strip0 = ucy / strip_rows_ * strip_rows_, strip1 = strip0 + strip_rows_;
-    double* nx = nb_u_.x.data();
-    double* ny = nb_u_.y.data();
     std::uint32_t* cells = nb_u_.cell.data();
     std::uint8_t* take = nb_take_.data();
-    // In locals: the stores below could alias the members.
-    const double ux = u.x, uy = u.y, inv_r = inv_r_, near2 = reach2_, reach2 = pc_reach2_;
-    const std::uint32_t self = u.index;
-    const Slot* grid = grid_.data();
+    const double near2 = reach2_;
     const std::size_t columns = columns_;
-    std::size_t m = 0;
-    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      // Later in the sweep: a later strip, or the same strip and a later column, or the same
-      // column and a later row: iff cx + 1 > after.
-      const std::size_t after = cy >= strip1  ? 0
-                                : cy < strip0 ? columns_ + 1
-                                : cy > ucy    ? ucx
-                                              : ucx + 1;
-      const Slot* row = grid + cy * columns;
-      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-        const Slot& s = row[cx];
-        const double dx = s.x - ux, dy = s.y - uy, d2 = dx * dx + dy * dy;
-        nx[m] = dx * inv_r;
-        ny[m] = dy * inv_r;
-        cells[m] = static_cast<std::uint32_t>(cy * columns + cx);
-        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after));
-        m += (d2 < reach2) & (s.index != self);
-      }
-    }
-    nx[m] = ny[m] = kFar;
-    nb_u_.count = m;
+    // Later in the sweep: a later strip, or the same strip and a later column, or the same
+    // column and a later row: iff cx + 1 > after.
+    const auto after_in_row = [&](std::size_t cy) -> std::size_t {
+      return cy >= strip1 ? 0 : cy < strip0 ? columns + 1 : cy > ucy ? ucx : ucx + 1;
+    };
+    gather_neighbours(u, nb_u_, after_in_row,
+                      [&](std::size_t m, std::size_t after, std::size_t cx, std::size_t cy,
+                          const Slot& s, double d2) {
+                        cells[m] = static_cast<std::uint32_t>(cy * columns + cx);
+                        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after));
+                      });
+    const std::size_t m = nb_u_.count;
     std::uint32_t* out = partner_list_.data();
     std::size_t n = 0;
     for (std::size_t i = 0; i < m; ++i) {
@@ -494,8 +477,16 @@ class GridSifter {
     return ((cx & 15) << 6) | (cy & 63);
   }
 
-  // The neighbours of w (which is not in the grid's empty cells) into nb.
+  // The neighbours of w (which is not in the grid's empty cells) into nb. For the sweep's
+  // partners, row(cy) is computed once a row and each(m, row(cy), cx, cy, slot, d2) is called
+  // for every cell scanned, m being the place its entry has (kept or not).
   void gather_neighbours(const Slot& w, Neighbours& nb) {
+    gather_neighbours(
+        w, nb, [](std::size_t) { return 0; },
+        [](std::size_t, int, std::size_t, std::size_t, const Slot&, double) {});
+  }
+  template <class Row, class Each>
+  void gather_neighbours(const Slot& w, Neighbours& nb, Row&& row_of_cells, Each&& each) {
     const double reach = 2 * r_ * (1 + 1e-6);
     const std::size_t cx0 = column_of(w.x - reach), cx1 = column_of(w.x + reach);
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
@@ -508,12 +499,14 @@ class GridSifter {
     const std::size_t columns = columns_;
     std::size_t m = 0;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      const auto per_row = row_of_cells(cy);
       const Slot* row = grid + cy * columns;
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const Slot& s = row[cx];
         const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
         nx[m] = dx * inv_r;
         ny[m] = dy * inv_r;
+        each(m, per_row, cx, cy, s, d2);
         m += (d2 < reach2) & (s.index != self);
       }
     }
