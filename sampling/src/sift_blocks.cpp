@@ -677,32 +677,32 @@ class VarSifter {
     std::vector<double> side;
   };
   bool redundant(std::uint32_t i, CellScratch& scratch) const {
-    std::vector<Vec>& poly_ = scratch.poly;
+    std::vector<Vec>& poly = scratch.poly;
     const Sample& s = samples_[i];
     const double r = s.r, slack = 1e-7 * r * r;
-    poly_.clear();
+    poly.clear();
     const double x0 = std::max(-s.x, -r), x1 = std::min(domain_.width - s.x, r);
     const double y0 = std::max(-s.y, -r), y1 = std::min(domain_.height - s.y, r);
     if (!(x0 < x1 && y0 < y1)) return false;
-    poly_ = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    poly = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
     bool empty = false;
     scan(s.x, s.y, r, [&](const Entry& e) {
       if (empty || e.index == i) return;
       const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
       if (d2 >= (r + e.r) * (r + e.r)) return;
       // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
-      clip_convex(poly_, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, scratch.side,
+      clip_convex(poly, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, scratch.side,
                   scratch.clip_out);
-      empty = poly_.empty();
+      empty = poly.empty();
     });
     if (empty) return true;
     // Distance from x_i (the origin) to the convex polygon.
-    const std::size_t m = poly_.size();
+    const std::size_t m = poly.size();
     bool inside = true;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < m; ++a) {
-      const Vec& u = poly_[a];
-      const Vec& v = poly_[a + 1 == m ? 0 : a + 1];
+      const Vec& u = poly[a];
+      const Vec& v = poly[a + 1 == m ? 0 : a + 1];
       const double ex = v.x - u.x, ey = v.y - u.y;
       if (ex * (-u.y) - ey * (-u.x) < 0) inside = false;
       const double l2 = ex * ex + ey * ey;
