@@ -1210,12 +1210,15 @@ class GridSifter {
     const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
 #if defined(__SSE2__)
     if (soa_) {
-      // The same tests without a branch per corner or disk (the outcomes are random). Only
-      // dx * dx counts, so a max giving a -0 for a 0 changes nothing.
+      // The same tests without a branch per corner or disk (the outcomes are random), over
+      // every corner rather than the hull's: the points less than r from the square form a
+      // convex set, so it holds the corners exactly when it holds their hull's, and building
+      // the hull (a sort of a dozen points, its comparisons unpredictable) cost more than
+      // testing the others. Only dx * dx counts, so a max giving a -0 for a 0 changes nothing.
       const __m128d l0 = _mm_set_pd(ly0, lx0), l1 = _mm_set_pd(ly1, lx1);
       const __m128d zero = _mm_setzero_pd();
       bool fail = false;
-      for (const Vec& c : hull_) {
+      for (const Vec& c : corners_) {
         const __m128d cv = _mm_loadu_pd(&c.x);
         __m128d d = _mm_max_pd(_mm_max_pd(_mm_sub_pd(l0, cv), zero), _mm_sub_pd(cv, l1));
         d = _mm_mul_pd(d, d);
@@ -1332,7 +1335,7 @@ class GridSifter {
     if (!find_corners_all()) return Outcome::kept;
     corners_.push_back(p_);
     corners_.push_back({-p_.x, -p_.y});
-    corner_hull();
+    if (!soa_) corner_hull();  // judge and square_survives' vector loops test all corners
     Vec o{};
     if (!resample(o)) return Outcome::kept;
     // The new point's cell is empty once p and q are gone (o is more than r from the others).
