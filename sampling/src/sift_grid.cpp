@@ -122,6 +122,7 @@ class GridSifter {
       nb->y.resize(partner_side * partner_side);
     }
     nb_u_.cell.resize(partner_side * partner_side);
+    nb_v_.cell.resize(partner_side * partner_side);
     nb_take_.resize(partner_side * partner_side);
     partner_list_.resize(partner_side * partner_side);
     pair_i_.resize(partner_side * partner_side * partner_side * partner_side / 2 + 1);
@@ -141,6 +142,7 @@ class GridSifter {
     priv_x_.resize(cand_x_.size());
     priv_y_.resize(cand_x_.size());
     pc_cache_.resize(16 * 64);
+    listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
     pc_reach2_ = 4 * r2_ * (1 + 1e-6);
   }
@@ -313,9 +315,11 @@ class GridSifter {
   // ucy)), and the sweep's partners of u among them, in grid order, into partners_ (indices
   // into nb_u_): those within 2 r, clean or later in the sweep (strips of strip_rows_ rows
   // bottom to top, each swept column by column from left to right, each column bottom to top).
-  void sweep_partners(const Slot& u, std::size_t ucx, std::size_t ucy) {
+  // `listed`: u's neighbours' cells as a gather found them (remember_neighbours), when no
+  // replacement has come near u since; else nullptr.
+  void sweep_partners(const Slot& u, std::size_t ucx, std::size_t ucy, const std::uint32_t* listed,
+                      std::size_t listed_count) {
     const std::size_t strip0 = ucy / strip_rows_ * strip_rows_, strip1 = strip0 + strip_rows_;
-    std::uint32_t* cells = nb_u_.cell.data();
     std::uint8_t* take = nb_take_.data();
     const double near2 = reach2_;
     const std::size_t columns = columns_;
@@ -324,12 +328,31 @@ class GridSifter {
     const auto after_in_row = [&](std::size_t cy) -> std::size_t {
       return cy >= strip1 ? 0 : cy < strip0 ? columns + 1 : cy > ucy ? ucx : ucx + 1;
     };
-    gather_neighbours(u, nb_u_, after_in_row,
-                      [&](std::size_t m, std::size_t after, std::size_t cx, std::size_t cy,
-                          const Slot& s, double d2) {
-                        cells[m] = static_cast<std::uint32_t>(cy * columns + cx);
-                        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after));
-                      });
+    if (listed != nullptr) {
+      // The same entries in the same order as a gather would find (the cells in between
+      // are empty or farther), from the same slots, so to the same bits.
+      double* nx = nb_u_.x.data();
+      double* ny = nb_u_.y.data();
+      std::uint32_t* cells = nb_u_.cell.data();
+      const double wx = u.x, wy = u.y, inv_r = inv_r_;
+      for (std::size_t m = 0; m < listed_count; ++m) {
+        const std::uint32_t cell = listed[m];
+        const Slot& s = grid_[cell];
+        const auto [cx, cy] = column_row(cell);
+        const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
+        nx[m] = dx * inv_r;
+        ny[m] = dy * inv_r;
+        cells[m] = cell;
+        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after_in_row(cy)));
+      }
+      nx[listed_count] = ny[listed_count] = kFar;
+      nb_u_.count = listed_count;
+    } else {
+      gather_neighbours(
+          u, nb_u_, after_in_row,
+          [&](std::size_t m, std::size_t after, std::size_t cx, std::size_t, const Slot& s,
+              double d2) { take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after)); });
+    }
     const std::size_t m = nb_u_.count;
     std::uint32_t* out = partner_list_.data();
     std::size_t n = 0;
@@ -353,6 +376,8 @@ class GridSifter {
   // out. (Crossings with w's own circle are never private in a maximal sample: the others
   // cover that circle.)
   static constexpr int kMaxPrivate = 12;  // a multiple of 4 (the vector loops)
+  static constexpr std::uint16_t kNotListed = 0xFFFF;
+  static constexpr std::size_t kMaxListed = 24;  // neighbours' cells kept per cache entry
   static constexpr double kFar = 1e9;     // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
   static constexpr float kApart = 4 * (1 + 1e-5f);
@@ -362,6 +387,9 @@ class GridSifter {
     // All of them (up to kMaxPrivate), or what was left of them after a replacement nearby
     // (those still private: a subset, so still sound, but perhaps too few to reject).
     std::uint16_t complete = 0;
+    // How many neighbours' cells remember_neighbours kept (kNotListed: none, or a replacement
+    // came within 2 r since).
+    std::uint16_t listed = kNotListed;
     float x[kMaxPrivate] = {}, y[kMaxPrivate] = {};  // relative to the sample, in units of r
   };
   // Two doubles, for the loops the compiler does not vectorize by itself.
@@ -477,6 +505,18 @@ class GridSifter {
     return ((cx & 15) << 6) | (cy & 63);
   }
 
+  // Keeps the cells of the neighbours nb just gathered for the sample of entry e (in `slot`),
+  // so that visiting it later needs no scan while no replacement comes near it.
+  void remember_neighbours(std::size_t slot, const Neighbours& nb, PrivateCorners& e) {
+    if (nb.count > kMaxListed) {
+      e.listed = kNotListed;
+      return;
+    }
+    std::memcpy(&listed_cells_[slot * kMaxListed], nb.cell.data(),
+                nb.count * sizeof(std::uint32_t));
+    e.listed = static_cast<std::uint16_t>(nb.count);
+  }
+
   // The neighbours of w (which is not in the grid's empty cells) into nb. For the sweep's
   // partners, row(cy) is computed once a row and each(m, row(cy), cx, cy, slot, d2) is called
   // for every cell scanned, m being the place its entry has (kept or not).
@@ -492,6 +532,7 @@ class GridSifter {
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
     double* nx = nb.x.data();
     double* ny = nb.y.data();
+    std::uint32_t* cells = nb.cell.data();
     // In locals: the stores below could alias the members.
     const double wx = w.x, wy = w.y, inv_r = inv_r_, reach2 = pc_reach2_;
     const std::uint32_t self = w.index;
@@ -506,6 +547,7 @@ class GridSifter {
         const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
         nx[m] = dx * inv_r;
         ny[m] = dy * inv_r;
+        cells[m] = static_cast<std::uint32_t>(cy * columns + cx);
         each(m, per_row, cx, cy, s, d2);
         m += (d2 < reach2) & (s.index != self);
       }
@@ -516,7 +558,7 @@ class GridSifter {
 
   // After the replacement of a and b by c: forgets the private corners of a's and b's cells,
   // and keeps of every sample's within 2 r of one of them those still private (not on a's or
-  // b's circle, not covered by c).
+  // b's circle, not covered by c); its remembered neighbours are forgotten (they changed).
   void update_private(const Vec& a, const Vec& b, const Vec& c) {
     for (const Vec& gone : {a, b}) {
       const std::size_t cx = column_of(gone.x), cy = row_of(gone.y);
@@ -554,6 +596,7 @@ class GridSifter {
         }
         e.count = kept;
         e.complete = 0;
+        e.listed = kNotListed;
       }
     }
   }
@@ -621,24 +664,31 @@ class GridSifter {
 
   // Whether the private corners reject (u, v), u's in pu_ (from the cache entry eu, with its
   // neighbours in nb_u_), v's in cell vcell: computed, or completed, only when needed.
-  bool private_rejects(const Slot& u, PrivateCorners& eu, const Slot& v, std::uint32_t vcell) {
+  bool private_rejects(const Slot& u, PrivateCorners& eu, std::size_t uslot, const Slot& v,
+                       std::uint32_t vcell) {
     if (far_from_centre(u, pu_, v)) return true;
     const auto [vcx, vcy] = column_row(vcell);
-    PrivateCorners* ev = &pc_cache_[pc_slot(vcx, vcy)];
+    const std::size_t vslot = pc_slot(vcx, vcy);
+    PrivateCorners* ev = &pc_cache_[vslot];
     if (ev->cell != vcell) {
       gather_neighbours(v, nb_v_);
       ev->cell = vcell;
       compute_private(v.x, v.y, nb_v_, *ev);
+      remember_neighbours(vslot, nb_v_, *ev);
     }
     if (far_from_centre(v, *ev, u) || corners_apart(u, pu_, v, *ev)) return true;
     if (!pu_.complete) {
       compute_private(u.x, u.y, nb_u_, pu_);
-      if (eu.cell == pu_.cell) eu = pu_;
+      if (eu.cell == pu_.cell) {
+        remember_neighbours(uslot, nb_u_, pu_);
+        eu = pu_;
+      }
       if (far_from_centre(u, pu_, v) || corners_apart(u, pu_, v, *ev)) return true;
     }
     if (!ev->complete) {
       gather_neighbours(v, nb_v_);
       compute_private(v.x, v.y, nb_v_, *ev);
+      remember_neighbours(vslot, nb_v_, *ev);
       if (far_from_centre(v, *ev, u) || corners_apart(u, pu_, v, *ev)) return true;
     }
     return false;
@@ -679,20 +729,26 @@ class GridSifter {
             if (options_.progress && (++visited & 4095) == 0) {
               report(double(cy * columns_ + cx) / double(grid_.size()), stats);
             }
-            sweep_partners(su, cx, cy);
-            if (partner_count_ == 0) continue;
             const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
-            PrivateCorners& eu = pc_cache_[pc_slot(cx, cy)];
+            const std::size_t uslot = pc_slot(cx, cy);
+            PrivateCorners& eu = pc_cache_[uslot];
+            const bool listed = eu.cell == ucell && eu.listed != kNotListed;
+            sweep_partners(su, cx, cy, listed ? &listed_cells_[uslot * kMaxListed] : nullptr,
+                           eu.listed);
+            if (partner_count_ == 0) continue;
             if (eu.cell != ucell) {
               eu.cell = ucell;
               compute_private(su.x, su.y, nb_u_, eu);
+              remember_neighbours(uslot, nb_u_, eu);
+            } else if (!listed) {
+              remember_neighbours(uslot, nb_u_, eu);
             }
             pu_ = eu;
             // Only a replacement changes the grid, and it removes u: the partners stay valid.
             for (std::size_t i = 0; i < partner_count_; ++i) {
               const std::uint32_t vcell = nb_u_.cell[partner_list_[i]];
               const Slot v = grid_[vcell];
-              if (private_rejects(su, eu, v, vcell)) {
+              if (private_rejects(su, eu, uslot, v, vcell)) {
                 ++stats.pairs_tried;
                 continue;
               }
@@ -1386,6 +1442,7 @@ class GridSifter {
   std::vector<double> cand_x_, cand_y_;
   std::vector<float> priv_x_, priv_y_;
   std::vector<PrivateCorners> pc_cache_;
+  std::vector<std::uint32_t> listed_cells_;  // kMaxListed per entry of pc_cache_
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
   double reported_ = 0;
