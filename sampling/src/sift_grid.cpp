@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -1210,22 +1211,27 @@ class GridSifter {
 #if defined(__SSE2__)
     if (soa_) {
       // Without a branch per disk or corner (the outcomes are random); o fails if it is in
-      // a disk of N or too far from a corner (the hull's are among them), in any order.
+      // a disk of N or too far from a corner, in any order.
       const __m128d vx = _mm_set1_pd(o.x), vy = _mm_set1_pd(o.y);
       std::uint64_t inside = 0;
       const std::size_t n = near_.size();
-      for (std::size_t i = 0; i < n; i += 2) {
+      for_each_two(n, kFixedDisks, [&](std::size_t i) {
         const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(fx_.data() + i));
         const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(fy_.data() + i));
         const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
         inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(d2, _mm_set1_pd(apart)))) << i;
-      }
-      // (fx_[n] may be p's centre: not a disk of N.)
+      });
+      // (Past n, fx_ holds p's and q's centres, far points, then those of earlier pairs: not
+      // disks of N.)
       if ((inside & ((std::uint64_t(1) << n) - 1)) != 0) return 0;
-      for (const Vec& c : corners_) {
-        const double dx = c.x - o.x, dy = c.y - o.y;
-        worst = std::max(worst, dx * dx + dy * dy);
-      }
+      // The farthest corner (a max is exact: in any order, the same value).
+      __m128d far = _mm_setzero_pd();
+      for_each_two(corner_count_, kFixedCorners, [&](std::size_t i) {
+        const __m128d dx = _mm_sub_pd(_mm_loadu_pd(kx_.data() + i), vx);
+        const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ky_.data() + i), vy);
+        far = _mm_max_pd(far, _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+      });
+      worst = std::max(_mm_cvtsd_f64(far), _mm_cvtsd_f64(_mm_unpackhi_pd(far, far)));
       if (worst >= limit) return 0;
     } else
 #endif
@@ -1271,21 +1277,22 @@ class GridSifter {
       // convex set, so it holds the corners exactly when it holds their hull's, and building
       // the hull (a sort of a dozen points, its comparisons unpredictable) cost more than
       // testing the others. Only dx * dx counts, so a max giving a -0 for a 0 changes nothing.
-      const __m128d l0 = _mm_set_pd(ly0, lx0), l1 = _mm_set_pd(ly1, lx1);
       const __m128d zero = _mm_setzero_pd();
-      bool fail = false;
-      for (const Vec& c : corners_) {
-        const __m128d cv = _mm_loadu_pd(&c.x);
-        __m128d d = _mm_max_pd(_mm_max_pd(_mm_sub_pd(l0, cv), zero), _mm_sub_pd(cv, l1));
-        d = _mm_mul_pd(d, d);
-        fail |= _mm_cvtsd_f64(d) + _mm_cvtsd_f64(_mm_unpackhi_pd(d, d)) >= r2_;
-      }
       const __m128d sign = _mm_set1_pd(-0.0);
       const __m128d vx0 = _mm_set1_pd(lx0), vx1 = _mm_set1_pd(lx1);
       const __m128d vy0 = _mm_set1_pd(ly0), vy1 = _mm_set1_pd(ly1), r2 = _mm_set1_pd(r2_);
+      __m128d failing = zero;
+      for_each_two(corner_count_, kFixedCorners, [&](std::size_t i) {
+        const __m128d cx = _mm_loadu_pd(kx_.data() + i), cy = _mm_loadu_pd(ky_.data() + i);
+        __m128d dx = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vx0, cx), zero), _mm_sub_pd(cx, vx1));
+        __m128d dy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vy0, cy), zero), _mm_sub_pd(cy, vy1));
+        failing = _mm_or_pd(failing,
+                            _mm_cmpge_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), r2));
+      });
+      const bool fail = _mm_movemask_pd(failing) != 0;
       const std::size_t n = near_.size();
       std::uint64_t inside = 0;
-      for (std::size_t i = 0; i < n; i += 2) {
+      for_each_two(n, kFixedDisks, [&](std::size_t i) {
         const __m128d kx = _mm_loadu_pd(fx_.data() + i), ky = _mm_loadu_pd(fy_.data() + i);
         const __m128d fx = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vx0, kx)),
                                       _mm_andnot_pd(sign, _mm_sub_pd(vx1, kx)));
@@ -1293,7 +1300,7 @@ class GridSifter {
                                       _mm_andnot_pd(sign, _mm_sub_pd(vy1, ky)));
         const __m128d f2 = _mm_add_pd(_mm_mul_pd(fx, fx), _mm_mul_pd(fy, fy));
         inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(f2, r2))) << i;
-      }
+      });
       return !fail && (inside & ((std::uint64_t(1) << n) - 1)) == 0;
     }
 #endif
@@ -1308,6 +1315,41 @@ class GridSifter {
       if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
     }
     return true;
+  }
+
+  // The vector loops of judge and square_survives: body(i) for i = 0, 2, ... below count, or
+  // below kFixed (a constant, so no loop exit to mispredict) when count is no more. The
+  // arrays they read hold entries past count that do not change their outcome.
+  template <std::size_t kFixed, class Body>
+  static void for_each_two(std::size_t count, std::integral_constant<std::size_t, kFixed>,
+                           Body&& body) {
+    if (count <= kFixed) {
+      for (std::size_t i = 0; i < kFixed; i += 2) body(i);
+    } else {
+      for (std::size_t i = 0; i < count; i += 2) body(i);
+    }
+  }
+  static constexpr std::integral_constant<std::size_t, 12> kFixedDisks{};    // |N| <= 12: 99.9%
+  static constexpr std::integral_constant<std::size_t, 16> kFixedCorners{};  // 94% of voids
+
+  // corners_ into kx_, ky_, padded with copies of p (the last but one) to an even count and to
+  // kFixedCorners: a corner twice changes no test.
+  void corners_soa() {
+    const std::size_t count = corners_.size();
+    const std::size_t padded = std::max<std::size_t>(kFixedCorners, (count + 1) / 2 * 2);
+    if (kx_.size() < padded) {
+      kx_.resize(padded);
+      ky_.resize(padded);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      kx_[i] = corners_[i].x;
+      ky_[i] = corners_[i].y;
+    }
+    for (std::size_t i = count; i < padded; ++i) {
+      kx_[i] = p_.x;
+      ky_[i] = p_.y;
+    }
+    corner_count_ = count;
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
@@ -1391,7 +1433,11 @@ class GridSifter {
     if (!find_corners_all()) return Outcome::kept;
     corners_.push_back(p_);
     corners_.push_back({-p_.x, -p_.y});
-    if (!soa_) corner_hull();  // judge and square_survives' vector loops test all corners
+    if (soa_) {
+      corners_soa();  // judge and square_survives' vector loops test all corners
+    } else {
+      corner_hull();
+    }
     Vec o{};
     if (!resample(o)) return Outcome::kept;
     // The new point's cell is empty once p and q are gone (o is more than r from the others).
@@ -1458,6 +1504,9 @@ class GridSifter {
   std::span<Disk> near_;                        // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
   std::vector<Vec> corners_, hull_, hull_out_;
+  // corners_ in columns, for the vector loops (corners_soa).
+  std::vector<double> kx_, ky_;
+  std::size_t corner_count_ = 0;
   std::vector<Square> squares_, children_;
   double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
