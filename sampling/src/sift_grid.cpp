@@ -330,24 +330,11 @@ class GridSifter {
       return cy >= strip1 ? 0 : cy < strip0 ? columns + 1 : cy > ucy ? ucx : ucx + 1;
     };
     if (listed != nullptr) {
-      // The same entries in the same order as a gather would find (the cells in between
-      // are empty or farther), from the same slots, so to the same bits.
-      double* nx = nb_u_.x.data();
-      double* ny = nb_u_.y.data();
-      std::uint32_t* cells = nb_u_.cell.data();
-      const double wx = u.x, wy = u.y, inv_r = inv_r_;
-      for (std::size_t m = 0; m < listed_count; ++m) {
-        const std::uint32_t cell = listed[m];
-        const Slot& s = grid_[cell];
-        const auto [cx, cy] = column_row(cell);
-        const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
-        nx[m] = dx * inv_r;
-        ny[m] = dy * inv_r;
-        cells[m] = cell;
-        take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after_in_row(cy)));
-      }
-      nx[listed_count] = ny[listed_count] = kFar;
-      nb_u_.count = listed_count;
+      neighbours_from_list(u, listed, listed_count, nb_u_,
+                           [&](std::size_t m, std::uint32_t cell, const Slot& s, double d2) {
+                             const auto [cx, cy] = column_row(cell);
+                             take[m] = (d2 < near2) & (!s.dirty | (cx + 1 > after_in_row(cy)));
+                           });
     } else {
       gather_neighbours(
           u, nb_u_, after_in_row,
@@ -518,6 +505,34 @@ class GridSifter {
     e.listed = static_cast<std::uint16_t>(nb.count);
   }
 
+  // The neighbours of w from the cells remember_neighbours kept (and update_private kept up to
+  // date): the same entries in the same order as a gather would find, from the same slots,
+  // so to the same bits. each(m, cell, slot, d2) is called for every one.
+  template <class Each>
+  void neighbours_from_list(const Slot& w, const std::uint32_t* list, std::size_t count,
+                            Neighbours& nb, Each&& each) {
+    double* nx = nb.x.data();
+    double* ny = nb.y.data();
+    std::uint32_t* cells = nb.cell.data();
+    const double wx = w.x, wy = w.y, inv_r = inv_r_;
+    for (std::size_t m = 0; m < count; ++m) {
+      const std::uint32_t cell = list[m];
+      const Slot& s = grid_[cell];
+      const double dx = s.x - wx, dy = s.y - wy, d2 = dx * dx + dy * dy;
+      nx[m] = dx * inv_r;
+      ny[m] = dy * inv_r;
+      cells[m] = cell;
+      each(m, cell, s, d2);
+    }
+    nx[count] = ny[count] = kFar;
+    nb.count = count;
+  }
+  void neighbours_from_list(const Slot& w, const std::uint32_t* list, std::size_t count,
+                            Neighbours& nb) {
+    neighbours_from_list(w, list, count, nb,
+                         [](std::size_t, std::uint32_t, const Slot&, double) {});
+  }
+
   // The neighbours of w (which is not in the grid's empty cells) into nb. For the sweep's
   // partners, row(cy) is computed once a row and each(m, row(cy), cx, cy, slot, d2) is called
   // for every cell scanned, m being the place its entry has (kept or not).
@@ -559,8 +574,12 @@ class GridSifter {
 
   // After the replacement of a and b by c: forgets the private corners of a's and b's cells,
   // and keeps of every sample's within 2 r of one of them those still private (not on a's or
-  // b's circle, not covered by c); its remembered neighbours are forgotten (they changed).
+  // b's circle, not covered by c); its remembered neighbours become those a gather would find
+  // now: without a's and b's cells, with c's in cell order if c is near enough.
   void update_private(const Vec& a, const Vec& b, const Vec& c) {
+    const std::uint32_t cell_a = static_cast<std::uint32_t>(cell_of(a.x, a.y));
+    const std::uint32_t cell_b = static_cast<std::uint32_t>(cell_of(b.x, b.y));
+    const std::uint32_t cell_c = static_cast<std::uint32_t>(cell_of(c.x, c.y));
     for (const Vec& gone : {a, b}) {
       const std::size_t cx = column_of(gone.x), cy = row_of(gone.y);
       PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
@@ -597,7 +616,30 @@ class GridSifter {
         }
         e.count = kept;
         e.complete = 0;
-        e.listed = kNotListed;
+        if (e.listed != kNotListed) {
+          std::uint32_t* list = &listed_cells_[pc_slot(cx, cy) * kMaxListed];
+          std::size_t m = 0;
+          for (std::size_t i = 0; i < e.listed; ++i) {
+            list[m] = list[i];
+            m += (list[i] != cell_a) & (list[i] != cell_b);
+          }
+          // As gather_neighbours tests it (c's slot holds c's coordinates).
+          const double dx = c.x - w.x, dy = c.y - w.y;
+          if (dx * dx + dy * dy < pc_reach2_) {
+            if (m == kMaxListed) {
+              e.listed = kNotListed;
+              continue;
+            }
+            std::size_t at = m;
+            while (at > 0 && list[at - 1] > cell_c) {
+              list[at] = list[at - 1];
+              --at;
+            }
+            list[at] = cell_c;
+            ++m;
+          }
+          e.listed = static_cast<std::uint16_t>(m);
+        }
       }
     }
   }
@@ -687,9 +729,13 @@ class GridSifter {
       if (far_from_centre(u, pu_, v) || corners_apart(u, pu_, v, *ev)) return true;
     }
     if (!ev->complete) {
-      gather_neighbours(v, nb_v_);
+      if (ev->listed != kNotListed) {
+        neighbours_from_list(v, &listed_cells_[vslot * kMaxListed], ev->listed, nb_v_);
+      } else {
+        gather_neighbours(v, nb_v_);
+        remember_neighbours(vslot, nb_v_, *ev);
+      }
       compute_private(v.x, v.y, nb_v_, *ev);
-      remember_neighbours(vslot, nb_v_, *ev);
       if (far_from_centre(v, *ev, u) || corners_apart(u, pu_, v, *ev)) return true;
     }
     return false;
@@ -1054,7 +1100,9 @@ class GridSifter {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         const bool order = (key[i] < key[j]) != ((i << 8 | j) == wrap);
-        push(order ? i : j, order ? j : i);
+        // (A select without a branch: the order is random.)
+        const std::size_t lead = j ^ ((i ^ j) & (std::size_t(0) - order));
+        push(lead, i ^ j ^ lead);
       }
     }
     push(n, n + 1);
