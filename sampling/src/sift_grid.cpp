@@ -383,13 +383,24 @@ class GridSifter {
   // Two doubles, for the loops the compiler does not vectorize by itself.
   using Pair = double __attribute__((vector_size(16)));
   using Mask = std::int64_t __attribute__((vector_size(16)));
-  // A sample's neighbours within 2 r (1 + 1e-6), relative, in units of r; x[count], y[count]
-  // hold a point far from every disk (so that loops may take two at a time).
+  // A sample's neighbours within 2 r (1 + 1e-6), relative, in units of r; the kFixedNeighbours
+  // entries after count hold a point far from every disk (so that loops may take two at a time,
+  // or a fixed number; see far_after).
   struct Neighbours {
     std::vector<double> x, y;
     std::vector<std::uint32_t> cell;
     std::size_t count = 0;
   };
+
+  // Ends nb after `count` neighbours: far points up to kFixedNeighbours and beyond count.
+  static void far_after(Neighbours& nb, std::size_t count) {
+    for (std::size_t k = 0; k < kFixedNeighbours; ++k) {
+      nb.x[count + k] = kFar;
+      nb.y[count + k] = kFar;
+    }
+    nb.count = count;
+  }
+  static constexpr std::size_t kFixedNeighbours = 10;
 
   // The private corners of the sample at (wx, wy), from its neighbours.
   void compute_private(double wx, double wy, const Neighbours& nb, PrivateCorners& e) {
@@ -469,12 +480,18 @@ class GridSifter {
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
       const Pair vx = {x, x}, vy = {y, y};
       Mask under = {0, 0};
-      for (std::size_t i = 0; i < n; i += 2) {
+      const auto two = [&](std::size_t i) {
         Pair kx, ky;
         std::memcpy(&kx, nx + i, sizeof kx);
         std::memcpy(&ky, ny + i, sizeof ky);
         const Pair dx = vx - kx, dy = vy - ky;
         under -= dx * dx + dy * dy < kClear;
+      };
+      // A fixed count when there are no more (no loop exit to mispredict; far points after).
+      if (n <= kFixedNeighbours) {
+        for (std::size_t i = 0; i < kFixedNeighbours; i += 2) two(i);
+      } else {
+        for (std::size_t i = 0; i < n; i += 2) two(i);
       }
       const double gx = wx + x * r, gy = wy + y * r;  // in the domain (Domain::contains)
       const bool in = (gx >= 0) & (gy >= 0) & (gx <= width) & (gy <= height);
@@ -524,8 +541,7 @@ class GridSifter {
       cells[m] = cell;
       each(m, cell, s, d2);
     }
-    nx[count] = ny[count] = kFar;
-    nb.count = count;
+    far_after(nb, count);
   }
   void neighbours_from_list(const Slot& w, const std::uint32_t* list, std::size_t count,
                             Neighbours& nb) {
@@ -568,8 +584,7 @@ class GridSifter {
         m += (d2 < reach2) & (s.index != self);
       }
     }
-    nx[m] = ny[m] = kFar;
-    nb.count = m;
+    far_after(nb, m);
   }
 
   // After the replacement of a and b by c: forgets the private corners of a's and b's cells,
