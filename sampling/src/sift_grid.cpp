@@ -143,6 +143,9 @@ class GridSifter {
     priv_x_.resize(cand_x_.size());
     priv_y_.resize(cand_x_.size());
     pc_cache_.resize(16 * 64);
+    // update_private's box: a, b and c lie within 3 r, and 2 r (1 + 1e-5) around them.
+    const std::size_t update_side = static_cast<std::size_t>(7.0001 * r * inv_cell_) + 3;
+    update_hits_.resize(update_side * update_side);
     listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
     pc_reach2_ = 4 * r2_ * (1 + 1e-6);
@@ -606,55 +609,65 @@ class GridSifter {
     const std::size_t cy0 = row_of(std::min({a.y, b.y, c.y}) - reach);
     const std::size_t cy1 = row_of(std::max({a.y, b.y, c.y}) + reach);
     constexpr float kNear = 1 + 1e-4f;  // on or inside a circle, with room for the floats
+    // The cells' cache entries, without a branch per cell (a third of them are occupied).
+    const std::size_t box = (cx1 - cx0 + 1) * (cy1 - cy0 + 1);
+    if (update_hits_.size() < box) update_hits_.resize(box);
+    std::uint16_t* hits = update_hits_.data();
+    std::size_t found = 0;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-        PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
-        if (e.cell != cy * columns_ + cx) continue;
-        const Slot& w = grid_[e.cell];
-        const Vec rel[3] = {{(a.x - w.x) * inv_r_, (a.y - w.y) * inv_r_},
-                            {(b.x - w.x) * inv_r_, (b.y - w.y) * inv_r_},
-                            {(c.x - w.x) * inv_r_, (c.y - w.y) * inv_r_}};
-        bool near = false;
-        for (const Vec& q : rel) near |= q.x * q.x + q.y * q.y < reach2 * inv_r_ * inv_r_;
-        if (!near) continue;
-        std::uint16_t kept = 0;
-        for (std::uint16_t i = 0; i < e.count; ++i) {
-          bool off = true;
-          for (const Vec& q : rel) {
-            const float dx = e.x[i] - static_cast<float>(q.x);
-            const float dy = e.y[i] - static_cast<float>(q.y);
-            off &= dx * dx + dy * dy >= kNear;
-          }
-          e.x[kept] = e.x[i];
-          e.y[kept] = e.y[i];
-          kept += off;
+        const std::size_t slot = pc_slot(cx, cy);
+        hits[found] = static_cast<std::uint16_t>(slot);
+        found += pc_cache_[slot].cell == cy * columns_ + cx;
+      }
+    }
+    for (std::size_t k = 0; k < found; ++k) {
+      const std::size_t slot = hits[k];
+      PrivateCorners& e = pc_cache_[slot];
+      const Slot& w = grid_[e.cell];
+      const Vec rel[3] = {{(a.x - w.x) * inv_r_, (a.y - w.y) * inv_r_},
+                          {(b.x - w.x) * inv_r_, (b.y - w.y) * inv_r_},
+                          {(c.x - w.x) * inv_r_, (c.y - w.y) * inv_r_}};
+      bool near = false;
+      for (const Vec& q : rel) near |= q.x * q.x + q.y * q.y < reach2 * inv_r_ * inv_r_;
+      if (!near) continue;
+      std::uint16_t kept = 0;
+      for (std::uint16_t i = 0; i < e.count; ++i) {
+        bool off = true;
+        for (const Vec& q : rel) {
+          const float dx = e.x[i] - static_cast<float>(q.x);
+          const float dy = e.y[i] - static_cast<float>(q.y);
+          off &= dx * dx + dy * dy >= kNear;
         }
-        e.count = kept;
-        e.complete = 0;
-        if (e.listed != kNotListed) {
-          std::uint32_t* list = &listed_cells_[pc_slot(cx, cy) * kMaxListed];
-          std::size_t m = 0;
-          for (std::size_t i = 0; i < e.listed; ++i) {
-            list[m] = list[i];
-            m += (list[i] != cell_a) & (list[i] != cell_b);
-          }
-          // As gather_neighbours tests it (c's slot holds c's coordinates).
-          const double dx = c.x - w.x, dy = c.y - w.y;
-          if (dx * dx + dy * dy < pc_reach2_) {
-            if (m == kMaxListed) {
-              e.listed = kNotListed;
-              continue;
-            }
-            std::size_t at = m;
-            while (at > 0 && list[at - 1] > cell_c) {
-              list[at] = list[at - 1];
-              --at;
-            }
-            list[at] = cell_c;
-            ++m;
-          }
-          e.listed = static_cast<std::uint16_t>(m);
+        e.x[kept] = e.x[i];
+        e.y[kept] = e.y[i];
+        kept += off;
+      }
+      e.count = kept;
+      e.complete = 0;
+      if (e.listed != kNotListed) {
+        std::uint32_t* list = &listed_cells_[slot * kMaxListed];
+        std::size_t m = 0;
+        for (std::size_t i = 0; i < e.listed; ++i) {
+          list[m] = list[i];
+          m += (list[i] != cell_a) & (list[i] != cell_b);
         }
+        // As gather_neighbours tests it (c's slot holds c's coordinates).
+        const double dx = c.x - w.x, dy = c.y - w.y;
+        if (dx * dx + dy * dy < pc_reach2_) {
+          if (m == kMaxListed) {
+            e.listed = kNotListed;
+            continue;
+          }
+          std::size_t at = m;
+          while (at > 0 && list[at - 1] > cell_c) {
+            list[at] = list[at - 1];
+            --at;
+          }
+          list[at] = cell_c;
+          ++m;
+        }
+        e.listed = static_cast<std::uint16_t>(m);
       }
     }
   }
@@ -1551,7 +1564,9 @@ class GridSifter {
   std::vector<double> cand_x_, cand_y_;
   std::vector<float> priv_x_, priv_y_;
   std::vector<PrivateCorners> pc_cache_;
-  std::vector<std::uint32_t> listed_cells_;  // kMaxListed per entry of pc_cache_
+  std::vector<std::uint32_t> listed_cells_;
+  std::vector<std::uint16_t>
+      update_hits_;  // update_private's scratch  // kMaxListed per entry of pc_cache_
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
   double reported_ = 0;
