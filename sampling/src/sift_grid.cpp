@@ -141,6 +141,8 @@ class GridSifter {
       cand_y_.resize(cand_skip_.size());
     }
     priv_x_.resize(cand_x_.size());
+    near_fx_.resize(partner_side * partner_side + 8);
+    near_fy_.resize(partner_side * partner_side + 8);
     priv_y_.resize(cand_x_.size());
     pc_cache_.resize(16 * 64);
     // update_private's box: a, b and c lie within 3 r, and 2 r (1 + 1e-5) around them.
@@ -410,9 +412,9 @@ class GridSifter {
     const std::size_t n = nb.count;
     const double* nx = nb.x.data();
     const double* ny = nb.y.data();
-    // Uncovered: |x - k|^2 >= r^2 (1 + 1e-8) for every k but the two circles through x (for
-    // which it is r^2 up to rounding, below the bound): at most two under it.
-    constexpr double kClear = 1 + 1e-8;
+    // Uncovered: |x - k|^2 >= r^2 (1 + margin) for every k but the two circles through x (for
+    // which it is r^2 up to rounding, below the bound): at most two under it. (The margin
+    // only has to exceed the rounding: a crossing left out only rejects fewer pairs here.)
     constexpr double kInside = 1 - 1e-6;  // a crossing well inside D_w
     constexpr double kTangent = 4 * (1 - 1e-6);
     // Branch-free throughout: the outcomes are random. The pairs of circles that cross ...
@@ -478,6 +480,46 @@ class GridSifter {
     const double r = r_;
     float* px = priv_x_.data();
     float* py = priv_y_.data();
+#if defined(__SSE2__)
+    // In floats, four neighbours at a time. Positions are within 4 r, in units of r, so the
+    // floats' errors in a d^2 near 1 stay below 2e-6, and kClearFloat's margin is 1e-5: a
+    // crossing counted uncovered is more than r from every disk but its two, which are
+    // counted (the doubles' test, in the other branch, keeps a few more near-misses).
+    float* fx = near_fx_.data();
+    float* fy = near_fy_.data();
+    const std::size_t n4 = std::max<std::size_t>(8, (n + 3) / 4 * 4);
+    for (std::size_t i = 0; i < n4; ++i) {  // n4 < n + kFixedNeighbours: far points after n
+      fx[i] = static_cast<float>(nx[i]);
+      fy[i] = static_cast<float>(ny[i]);
+    }
+    constexpr float kClearFloat = 1 + 1e-5f;
+    const __m128 clear = _mm_set1_ps(kClearFloat);
+    for (std::size_t c = 0; c < cands; ++c) {
+      const double x = cx[c], y = cy[c];
+      const __m128 vx = _mm_set1_ps(static_cast<float>(x)), vy = _mm_set1_ps(static_cast<float>(y));
+      __m128i under = _mm_setzero_si128();
+      const auto four = [&](std::size_t i) {
+        const __m128 dx = _mm_sub_ps(vx, _mm_loadu_ps(fx + i));
+        const __m128 dy = _mm_sub_ps(vy, _mm_loadu_ps(fy + i));
+        const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+        under = _mm_sub_epi32(under, _mm_castps_si128(_mm_cmplt_ps(d2, clear)));
+      };
+      if (n4 == 8) {  // a fixed count: 98% of samples have 8 neighbours or fewer
+        four(0);
+        four(4);
+      } else {
+        for (std::size_t i = 0; i < n4; i += 4) four(i);
+      }
+      under = _mm_add_epi32(under, _mm_shuffle_epi32(under, _MM_SHUFFLE(1, 0, 3, 2)));
+      under = _mm_add_epi32(under, _mm_shuffle_epi32(under, _MM_SHUFFLE(2, 3, 0, 1)));
+      const double gx = wx + x * r, gy = wy + y * r;  // in the domain (Domain::contains)
+      const bool in = (gx >= 0) & (gy >= 0) & (gx <= width) & (gy <= height);
+      px[count] = static_cast<float>(x);
+      py[count] = static_cast<float>(y);
+      count += (_mm_cvtsi128_si32(under) <= 2) & in;
+    }
+#else
+    constexpr double kClear = 1 + 1e-8;
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
@@ -502,6 +544,7 @@ class GridSifter {
       py[count] = static_cast<float>(y);
       count += (under[0] + under[1] <= 2) & in;
     }
+#endif
     count = std::min<std::size_t>(count, kMaxPrivate);
     std::memcpy(e.x, px, count * sizeof(float));
     std::memcpy(e.y, py, count * sizeof(float));
@@ -1563,6 +1606,7 @@ class GridSifter {
   std::vector<std::uint16_t> pair_i_, pair_j_;  // compute_private's scratch
   std::vector<double> cand_x_, cand_y_;
   std::vector<float> priv_x_, priv_y_;
+  std::vector<float> near_fx_, near_fy_;  // compute_private's neighbours, in floats
   std::vector<PrivateCorners> pc_cache_;
   std::vector<std::uint32_t> listed_cells_;
   std::vector<std::uint16_t>
