@@ -866,7 +866,7 @@ class GridSifter {
             for (std::size_t i = 0; i < partner_count_; ++i) {
               const std::uint32_t vcell = nb_u_.cell[partner_list_[i]];
               const Slot v = grid_[vcell];
-              if (private_rejects(su, eu, uslot, v, vcell)) {
+              if (options_.early_rejections && private_rejects(su, eu, uslot, v, vcell)) {
                 ++stats.pairs_tried;
                 continue;
               }

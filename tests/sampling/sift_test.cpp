@@ -118,6 +118,43 @@ TEST(Sift, NewPointsHaveTheFieldsRadiusAndSurvivorsKeepTheirs) {
   }
 }
 
+// The grid path rejects most pairs early, from corners of the samples' voids it caches and
+// keeps up to date, computed in its own way (in part in floats, with margins): exact only if
+// every such rejection is one the full test makes before it draws a random number. Then the
+// output is bit for bit the same with them and without.
+TEST(Sift, GridEarlyRejectionsChangeNothing) {
+  std::vector<FieldCase> cases = test::constant_cases();
+  cases.push_back({"square_60", std::make_shared<ConstantSizing>(Domain{60, 60}, 1.0)});
+  cases.push_back({"wide_r0.37", std::make_shared<ConstantSizing>(Domain{31, 12.5}, 0.37)});
+  std::size_t replaced = 0;
+  for (const FieldCase& c : cases) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      MpsOptions mps;
+      mps.seed = seed;
+      const std::vector<Sample> input = maximal_poisson_disk_sample(*c.field, mps);
+      SiftOptions options;
+      options.seed = seed * 11;
+      options.placement = seed % 2 ? Placement::uniform : Placement::max_slack;
+      SiftStats with, without;
+      const std::vector<Sample> a = sift(input, *c.field, options, &with);
+      options.early_rejections = false;
+      const std::vector<Sample> b = sift(input, *c.field, options, &without);
+      SCOPED_TRACE(c.name + " seed " + std::to_string(seed));
+      EXPECT_EQ(with.method, SiftMethod::grid);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].x, b[i].x) << i;
+        ASSERT_EQ(a[i].y, b[i].y) << i;
+      }
+      EXPECT_EQ(with.pairs_tried, without.pairs_tried);
+      EXPECT_EQ(with.pairs_replaced, without.pairs_replaced);
+      EXPECT_EQ(with.passes, without.passes);
+      replaced += with.pairs_replaced;
+    }
+  }
+  EXPECT_GT(replaced, 2000u);  // the comparison had something to compare
+}
+
 TEST(Sift, SameInputAndSeedSameOutputOtherSeedOtherOutput) {
   const auto field = test::variable_cases()[3].field;
   const std::vector<Sample> input = maximal_poisson_disk_sample(*field, {});

@@ -39,6 +39,10 @@ struct SiftOptions {
   /// surviving sample sits alone in its own grid cell; on the block path, that every survivor
   /// is listed once in its block and each block's radius bound holds. For tests.
   bool validate_triangulation = false;
+  /// For tests: false makes the grid path judge every pair in full, without the early
+  /// rejections from cached corners of the samples' voids. Those are exact (they only reject
+  /// pairs the full test rejects before drawing a random number), so the output is the same.
+  bool early_rejections = true;
   ProgressCallback progress;
 };
 
@@ -64,7 +68,7 @@ struct SiftStats {
 
 /// Sifts `samples` over `field.domain()`.
 /// When the field is constant and every sample has its radius, sifting runs on a background
-/// grid (no triangulation; about 160 bytes per point); otherwise, when the radii (the input's
+/// grid (no triangulation; about 100 bytes per point); otherwise, when the radii (the input's
 /// and the field's) span at most a factor of 64 (block side max(2 r_min, r_max / 4) <=
 /// 16 r_min), on per-block sample lists (no triangulation either: SiftMethod::blocks);
 /// otherwise on a CGAL regular triangulation. All judge a pair exactly (see sift.cpp);
