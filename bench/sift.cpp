@@ -111,30 +111,60 @@ void camera() {
 }
 
 void speed(bool quick) {
-  std::printf("== speed (constant r = 1, one thread; times are this thread's CPU seconds) ==\n");
-  std::printf("%9s %9s %9s %9s %12s %10s %10s %10s\n", "N", "MPS s", "sift s", "sift/MPS",
-              "sift pts/s", "us/point", "bytes/pt", "fewer");
-  const std::vector<double> sizes =
-      quick ? std::vector<double>{1e5, 4e5} : std::vector<double>{1e5, 1e6, 4e6};
-  for (double n : sizes) {
-    const double side = std::sqrt(n / 0.7);
+  // The machine the figures come from is shared: its speed moves by 10-25% within seconds,
+  // which one run of each would put into the ratio. So each size is sampled and sifted in
+  // turns, several times (the same input each time: the sampler is deterministic), and the
+  // fastest of each is compared; the single turns' ratios are printed too. The first turn is
+  // what one run of the program sees: its sampling is the slowest (the process's memory is
+  // fresh: at 100k points 0.18 s against 0.14 s in later turns) while sifting, which reuses
+  // the sampler's freed memory, is not; the best of the turns compares both warm.
+  std::printf(
+      "== speed (constant r = 1, one thread; times are this thread's CPU seconds, best "
+      "of the turns) ==\n");
+  std::printf("%9s %9s %9s %9s %12s %10s %10s %10s  %s\n", "N", "MPS s", "sift s", "sift/MPS",
+              "sift pts/s", "us/point", "bytes/pt", "fewer", "turns: sift/MPS each");
+  struct Size {
+    double n;
+    int turns;
+  };
+  const std::vector<Size> sizes = quick ? std::vector<Size>{{1e5, 2}, {4e5, 2}}
+                                        : std::vector<Size>{{1e5, 5}, {1e6, 3}, {4e6, 2}};
+  for (const Size& size : sizes) {
+    const double side = std::sqrt(size.n / 0.7);
     ConstantSizing field(Domain{side, side}, 1);
-    double t0 = cpu_seconds();
-    auto in = maximal_poisson_disk_sample(field, {});
-    const double t_mps = cpu_seconds() - t0;
-    const std::size_t base = bench::reset_peak();
-    t0 = cpu_seconds();
+    double best_mps = 1e300, best_sift = 1e300, bytes = 0;
+    std::vector<double> ratios;
+    std::size_t points = 0, kept = 0;
     SiftStats stats;
-    const auto out = sift(in, field, {}, &stats);
-    const double t_sift = cpu_seconds() - t0;
-    // Peak while sifting, beyond the input already held, less the output that is returned.
-    const double bytes = double(bench::peak_bytes.load() - base) / double(in.size());
-    std::printf("%9zu %9.2f %9.2f %9.2f %12.0f %10.3f %10.0f %9.1f%%\n", in.size(), t_mps, t_sift,
-                t_sift / t_mps, double(in.size()) / t_sift, 1e6 * t_sift / double(in.size()), bytes,
-                100.0 * (1 - double(out.size()) / double(in.size())));
+    for (int turn = 0; turn < size.turns; ++turn) {
+      double t0 = cpu_seconds();
+      auto in = maximal_poisson_disk_sample(field, {});
+      const double t_mps = cpu_seconds() - t0;
+      const std::size_t base = bench::reset_peak();
+      t0 = cpu_seconds();
+      const auto out = sift(in, field, {}, &stats);
+      const double t_sift = cpu_seconds() - t0;
+      // Peak while sifting, beyond the input already held, less the output that is returned.
+      bytes = double(bench::peak_bytes.load() - base) / double(in.size());
+      best_mps = std::min(best_mps, t_mps);
+      best_sift = std::min(best_sift, t_sift);
+      ratios.push_back(t_sift / t_mps);
+      points = in.size();
+      kept = out.size();
+    }
+    std::string turns;
+    for (double r : ratios) {
+      char text[16];
+      std::snprintf(text, sizeof text, "%s%.2f", turns.empty() ? "" : " ", r);
+      turns += text;
+    }
+    std::printf("%9zu %9.2f %9.2f %9.2f %12.0f %10.3f %10.0f %9.1f%%  %s\n", points, best_mps,
+                best_sift, best_sift / best_mps, double(points) / best_sift,
+                1e6 * best_sift / double(points), bytes,
+                100.0 * (1 - double(kept) / double(points)), turns.c_str());
     std::printf(
         "%9s pairs tried %.2f per point, replaced %.1f%%, passes %zu\n", "",
-        double(stats.pairs_tried) / double(in.size()),
+        double(stats.pairs_tried) / double(points),
         100.0 * double(stats.pairs_replaced) / double(std::max<std::size_t>(1, stats.pairs_tried)),
         stats.passes);
   }
