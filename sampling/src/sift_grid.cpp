@@ -150,7 +150,9 @@ class GridSifter {
     update_hits_.resize(update_side * update_side);
     listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
-    pc_reach2_ = 4 * r2_ * (1 + 1e-6);
+    // A little more than try_pair's N (4 r^2 (1 + 1e-6)), so that the neighbours of p and q
+    // hold all of N whatever the rounding (see try_pair); further disks do not reach D_w.
+    pc_reach2_ = 4 * r2_ * (1 + 4e-6);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
@@ -605,7 +607,7 @@ class GridSifter {
   }
   template <class Row, class Each>
   void gather_neighbours(const Slot& w, Neighbours& nb, Row&& row_of_cells, Each&& each) {
-    const double reach = 2 * r_ * (1 + 1e-6);
+    const double reach = 2 * r_ * (1 + 3e-6);  // covers pc_reach2_
     const std::size_t cx0 = column_of(w.x - reach), cx1 = column_of(w.x + reach);
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
     double* nx = nb.x.data();
@@ -870,7 +872,14 @@ class GridSifter {
                 ++stats.pairs_tried;
                 continue;
               }
-              const Outcome outcome = try_pair(su, v);
+              // u's neighbours and v's (when its cache entry remembers them) hold N.
+              const auto [vcx, vcy] = column_row(vcell);
+              const PrivateCorners& ev = pc_cache_[pc_slot(vcx, vcy)];
+              const bool v_listed = ev.cell == vcell && ev.listed != kNotListed;
+              const Outcome outcome =
+                  v_listed ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
+                                      &listed_cells_[pc_slot(vcx, vcy) * kMaxListed], ev.listed)
+                           : try_pair(su, v);
               count(outcome, stats);
               if (outcome == Outcome::replaced) {
                 const Sample& o = samples_.back();
@@ -1488,7 +1497,11 @@ class GridSifter {
         [this](double x, double y) { return judge(x, y); }, found);
   }
 
-  Outcome try_pair(const Slot sp, const Slot sq) {
+  // `list_p`, `list_q`: when given, the cells of p's and of q's neighbours within
+  // sqrt(pc_reach2_), each in cell order (see remember_neighbours).
+  Outcome try_pair(const Slot sp, const Slot sq, const std::uint32_t* list_p = nullptr,
+                   std::size_t count_p = 0, const std::uint32_t* list_q = nullptr,
+                   std::size_t count_q = 0) {
     const std::uint32_t p = sp.index, q = sq.index;
     const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -1503,12 +1516,51 @@ class GridSifter {
     // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
     {
+      Disk* out = near_storage_.data();
+      std::size_t n = 0;
+      const auto visit = [&](std::size_t cell) {
+        const Slot& s = grid_[cell];
+        const double x = s.x - origin_.x, y = s.y - origin_.y;
+        const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+        const double dp = px * px + py * py, dq = qx * qx + qy * qy;
+        const bool take = ((dp < gather2_) | (dq < gather2_)) & (cell != cell_p) & (cell != cell_q);
+        out[n] = {x, y, static_cast<std::uint32_t>(cell), 0};
+        n += take;
+        conflict |= take & ((dp < r2_) | (dq < r2_));
+      };
+      // From p's and q's neighbours: every disk of N is one (pc_reach2_ exceeds gather2_ by
+      // more than any rounding), in a bit set of the cells around them, read in cell order:
+      // the scan's disks, in the scan's order, from the same slots, so to the same bits.
+      bool listed = list_p != nullptr;
+      if (listed) {
+        const double box_reach = 2 * r_ * (1 + 1e-5);
+        const std::size_t bx0 = column_of(std::min(sp.x, sq.x) - box_reach);
+        const std::size_t by0 = row_of(std::min(sp.y, sq.y) - box_reach);
+        std::uint64_t bits[4] = {0, 0, 0, 0};  // 16 columns by 16 rows (N needs 11 by 11)
+        bool fits = true;
+        for (const auto& [list, count] : {std::pair{list_p, count_p}, std::pair{list_q, count_q}}) {
+          for (std::size_t i = 0; i < count; ++i) {
+            const auto [cx, cy] = column_row(list[i]);
+            const std::size_t dx = cx - bx0, dy = cy - by0;
+            fits &= (dx < 16) & (dy < 16);
+            const std::size_t bit = (dy & 15) * 16 + (dx & 15);
+            bits[bit >> 6] |= std::uint64_t(1) << (bit & 63);
+          }
+        }
+        listed = fits;
+        if (fits) {
+          for (std::size_t w = 0; w < 4; ++w) {
+            for (std::uint64_t word = bits[w]; word != 0; word &= word - 1) {
+              const std::size_t bit = w * 64 + static_cast<std::size_t>(std::countr_zero(word));
+              visit((by0 + (bit >> 4)) * columns_ + bx0 + (bit & 15));
+            }
+          }
+        }
+      }
       const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
       const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
       const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
-      Disk* out = near_storage_.data();
-      std::size_t n = 0;
-      for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cy = listed ? cy1 + 1 : cy0; cy <= cy1; ++cy) {
         // Only the columns of this row that the two disks of radius 2 r reach (the box of
         // both has half again as many cells).
         const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
@@ -1522,19 +1574,7 @@ class GridSifter {
         }
         if (!(lo <= hi)) continue;
         const std::size_t cx0 = column_of(lo), cx1 = column_of(hi);
-        const Slot* row = &grid_[cy * columns_];
-        for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-          const Slot& s = row[cx];
-          const std::size_t cell = cy * columns_ + cx;
-          const double x = s.x - origin_.x, y = s.y - origin_.y;
-          const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
-          const double dp = px * px + py * py, dq = qx * qx + qy * qy;
-          const bool take =
-              ((dp < gather2_) | (dq < gather2_)) & (cell != cell_p) & (cell != cell_q);
-          out[n] = {x, y, static_cast<std::uint32_t>(cell), 0};
-          n += take;
-          conflict |= take & ((dp < r2_) | (dq < r2_));
-        }
+        for (std::size_t cx = cx0; cx <= cx1; ++cx) visit(cy * columns_ + cx);
       }
       near_ = std::span<Disk>(out, n);
     }
