@@ -319,7 +319,7 @@ class GridSifter {
     partners_ = std::span<const Slot>(taken, kept);
   }
 
-  // u's neighbours within 2 r (1 + 1e-6), relative and in units of r, into nb_u_ (in cell (ucx,
+  // u's neighbours within 2 r (1 + 2e-6), relative and in units of r, into nb_u_ (in cell (ucx,
   // ucy)), and the sweep's partners of u among them, in grid order, into partners_ (indices
   // into nb_u_): those within 2 r, clean or later in the sweep (strips of strip_rows_ rows
   // bottom to top, each swept column by column from left to right, each column bottom to top).
@@ -390,7 +390,7 @@ class GridSifter {
   // Two doubles, for the loops the compiler does not vectorize by itself.
   using Pair = double __attribute__((vector_size(16)));
   using Mask = std::int64_t __attribute__((vector_size(16)));
-  // A sample's neighbours within 2 r (1 + 1e-6), relative, in units of r; the kFixedNeighbours
+  // A sample's neighbours within 2 r (1 + 2e-6), relative, in units of r; the kFixedNeighbours
   // entries after count hold a point far from every disk (so that loops may take two at a time,
   // or a fixed number; see far_after).
   struct Neighbours {
