@@ -8,7 +8,6 @@
 #include <cstring>
 #include <limits>
 #include <span>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -373,7 +372,7 @@ class GridSifter {
   static constexpr int kMaxPrivate = 12;  // a multiple of 4 (the vector loops)
   static constexpr std::uint16_t kNotListed = 0xFFFF;
   static constexpr std::size_t kMaxListed = 24;  // neighbours' cells kept per cache entry
-  static constexpr double kFar = 1e9;     // in units of r
+  static constexpr double kFar = 1e9;            // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
   static constexpr float kApart = 4 * (1 + 1e-5f);
   struct PrivateCorners {
@@ -408,6 +407,18 @@ class GridSifter {
     nb.count = count;
   }
   static constexpr std::size_t kFixedNeighbours = 10;
+
+  // The vector loops: body(i) for i = 0, kStep, 2 kStep, ... below count, or below kFixed (a
+  // constant, so no loop exit to mispredict) when count is no more. The arrays they read hold
+  // entries past count that do not change their outcome.
+  template <std::size_t kStep, std::size_t kFixed, class Body>
+  static void for_each_step(std::size_t count, Body&& body) {
+    if (count <= kFixed) {
+      for (std::size_t i = 0; i < kFixed; i += kStep) body(i);
+    } else {
+      for (std::size_t i = 0; i < count; i += kStep) body(i);
+    }
+  }
 
   // The private corners of the sample at (wx, wy), from its neighbours.
   void compute_private(double wx, double wy, const Neighbours& nb, PrivateCorners& e) {
@@ -506,12 +517,7 @@ class GridSifter {
         const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
         under = _mm_sub_epi32(under, _mm_castps_si128(_mm_cmplt_ps(d2, clear)));
       };
-      if (n4 == 8) {  // a fixed count: 98% of samples have 8 neighbours or fewer
-        four(0);
-        four(4);
-      } else {
-        for (std::size_t i = 0; i < n4; i += 4) four(i);
-      }
+      for_each_step<4, 8>(n, four);  // 98% of samples have 8 neighbours or fewer
       under = _mm_add_epi32(under, _mm_shuffle_epi32(under, _MM_SHUFFLE(1, 0, 3, 2)));
       under = _mm_add_epi32(under, _mm_shuffle_epi32(under, _MM_SHUFFLE(2, 3, 0, 1)));
       const double gx = wx + x * r, gy = wy + y * r;  // in the domain (Domain::contains)
@@ -534,12 +540,7 @@ class GridSifter {
         const Pair dx = vx - kx, dy = vy - ky;
         under -= dx * dx + dy * dy < kClear;
       };
-      // A fixed count when there are no more (no loop exit to mispredict; far points after).
-      if (n <= kFixedNeighbours) {
-        for (std::size_t i = 0; i < kFixedNeighbours; i += 2) two(i);
-      } else {
-        for (std::size_t i = 0; i < n; i += 2) two(i);
-      }
+      for_each_step<2, kFixedNeighbours>(n, two);     // far points after n
       const double gx = wx + x * r, gy = wy + y * r;  // in the domain (Domain::contains)
       const bool in = (gx >= 0) & (gy >= 0) & (gx <= width) & (gy <= height);
       px[count] = static_cast<float>(x);
@@ -859,10 +860,8 @@ class GridSifter {
             if (eu.cell != ucell) {
               eu.cell = ucell;
               compute_private(su.x, su.y, nb_u_, eu);
-              remember_neighbours(uslot, nb_u_, eu);
-            } else if (!listed) {
-              remember_neighbours(uslot, nb_u_, eu);
             }
+            if (!listed) remember_neighbours(uslot, nb_u_, eu);  // just gathered
             pu_ = eu;
             // Only a replacement changes the grid, and it removes u: the partners stay valid.
             for (std::size_t i = 0; i < partner_count_; ++i) {
@@ -874,12 +873,13 @@ class GridSifter {
               }
               // u's neighbours and v's (when its cache entry remembers them) hold N.
               const auto [vcx, vcy] = column_row(vcell);
-              const PrivateCorners& ev = pc_cache_[pc_slot(vcx, vcy)];
+              const std::size_t vslot = pc_slot(vcx, vcy);
+              const PrivateCorners& ev = pc_cache_[vslot];
               const bool v_listed = ev.cell == vcell && ev.listed != kNotListed;
-              const Outcome outcome =
-                  v_listed ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
-                                      &listed_cells_[pc_slot(vcx, vcy) * kMaxListed], ev.listed)
-                           : try_pair(su, v);
+              const Outcome outcome = v_listed
+                                          ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
+                                                     &listed_cells_[vslot * kMaxListed], ev.listed)
+                                          : try_pair(su, v);
               count(outcome, stats);
               if (outcome == Outcome::replaced) {
                 const Sample& o = samples_.back();
@@ -1343,7 +1343,7 @@ class GridSifter {
       const __m128d vx = _mm_set1_pd(o.x), vy = _mm_set1_pd(o.y);
       std::uint64_t inside = 0;
       const std::size_t n = near_.size();
-      for_each_two(n, kFixedDisks, [&](std::size_t i) {
+      for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
         const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(fx_.data() + i));
         const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(fy_.data() + i));
         const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
@@ -1354,7 +1354,7 @@ class GridSifter {
       if ((inside & ((std::uint64_t(1) << n) - 1)) != 0) return 0;
       // The farthest corner (a max is exact: in any order, the same value).
       __m128d far = _mm_setzero_pd();
-      for_each_two(corner_count_, kFixedCorners, [&](std::size_t i) {
+      for_each_step<2, kFixedCorners>(corner_count_, [&](std::size_t i) {
         const __m128d dx = _mm_sub_pd(_mm_loadu_pd(kx_.data() + i), vx);
         const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ky_.data() + i), vy);
         far = _mm_max_pd(far, _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
@@ -1410,7 +1410,7 @@ class GridSifter {
       const __m128d vx0 = _mm_set1_pd(lx0), vx1 = _mm_set1_pd(lx1);
       const __m128d vy0 = _mm_set1_pd(ly0), vy1 = _mm_set1_pd(ly1), r2 = _mm_set1_pd(r2_);
       __m128d failing = zero;
-      for_each_two(corner_count_, kFixedCorners, [&](std::size_t i) {
+      for_each_step<2, kFixedCorners>(corner_count_, [&](std::size_t i) {
         const __m128d cx = _mm_loadu_pd(kx_.data() + i), cy = _mm_loadu_pd(ky_.data() + i);
         __m128d dx = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vx0, cx), zero), _mm_sub_pd(cx, vx1));
         __m128d dy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vy0, cy), zero), _mm_sub_pd(cy, vy1));
@@ -1420,7 +1420,7 @@ class GridSifter {
       const bool fail = _mm_movemask_pd(failing) != 0;
       const std::size_t n = near_.size();
       std::uint64_t inside = 0;
-      for_each_two(n, kFixedDisks, [&](std::size_t i) {
+      for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
         const __m128d kx = _mm_loadu_pd(fx_.data() + i), ky = _mm_loadu_pd(fy_.data() + i);
         const __m128d fx = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vx0, kx)),
                                       _mm_andnot_pd(sign, _mm_sub_pd(vx1, kx)));
@@ -1445,20 +1445,8 @@ class GridSifter {
     return true;
   }
 
-  // The vector loops of judge and square_survives: body(i) for i = 0, 2, ... below count, or
-  // below kFixed (a constant, so no loop exit to mispredict) when count is no more. The
-  // arrays they read hold entries past count that do not change their outcome.
-  template <std::size_t kFixed, class Body>
-  static void for_each_two(std::size_t count, std::integral_constant<std::size_t, kFixed>,
-                           Body&& body) {
-    if (count <= kFixed) {
-      for (std::size_t i = 0; i < kFixed; i += 2) body(i);
-    } else {
-      for (std::size_t i = 0; i < count; i += 2) body(i);
-    }
-  }
-  static constexpr std::integral_constant<std::size_t, 12> kFixedDisks{};    // |N| <= 12: 99.9%
-  static constexpr std::integral_constant<std::size_t, 16> kFixedCorners{};  // 94% of voids
+  static constexpr std::size_t kFixedDisks = 12;    // |N| <= 12: 99.9%
+  static constexpr std::size_t kFixedCorners = 16;  // 94% of voids
 
   // corners_ into kx_, ky_, padded with copies of p (the last but one) to an even count and to
   // kFixedCorners: a corner twice changes no test.
@@ -1557,24 +1545,26 @@ class GridSifter {
           }
         }
       }
-      const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
-      const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
-      const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
-      for (std::size_t cy = listed ? cy1 + 1 : cy0; cy <= cy1; ++cy) {
-        // Only the columns of this row that the two disks of radius 2 r reach (the box of
-        // both has half again as many cells).
-        const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (const Slot* c : {&sp, &sq}) {
-          const double dy = std::max({0.0, row_y0 - c->y, c->y - row_y1});
-          if (dy >= reach) continue;
-          const double w = std::sqrt(reach2 - dy * dy) + slack;
-          lo = std::min(lo, c->x - w);
-          hi = std::max(hi, c->x + w);
+      if (!listed) {  // otherwise, a scan of the cells the two disks of radius 2 r reach
+        const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+        const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
+        const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
+        for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+          // Only the columns of this row that the two disks of radius 2 r reach (the box of
+          // both has half again as many cells).
+          const double row_y0 = double(cy) * cell_ - slack, row_y1 = double(cy + 1) * cell_ + slack;
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          for (const Slot* c : {&sp, &sq}) {
+            const double dy = std::max({0.0, row_y0 - c->y, c->y - row_y1});
+            if (dy >= reach) continue;
+            const double w = std::sqrt(reach2 - dy * dy) + slack;
+            lo = std::min(lo, c->x - w);
+            hi = std::max(hi, c->x + w);
+          }
+          if (!(lo <= hi)) continue;
+          const std::size_t cx0 = column_of(lo), cx1 = column_of(hi);
+          for (std::size_t cx = cx0; cx <= cx1; ++cx) visit(cy * columns_ + cx);
         }
-        if (!(lo <= hi)) continue;
-        const std::size_t cx0 = column_of(lo), cx1 = column_of(hi);
-        for (std::size_t cx = cx0; cx <= cx1; ++cx) visit(cy * columns_ + cx);
       }
       near_ = std::span<Disk>(out, n);
     }
