@@ -7,7 +7,8 @@ list(REMOVE_ITEM app_lib_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Commands are an OBJECT library so their static registrations are always linked in.
 add_library(stipple_app OBJECT ${app_lib_sources})
 target_include_directories(stipple_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stipple_app PUBLIC stipple::sampling CLI11::CLI11 TBB::tbb
+target_link_libraries(stipple_app PUBLIC stipple::sampling stipple::metrics CLI11::CLI11
+                                         TBB::tbb
                                   PRIVATE stipple_warnings)
 foreach(lib sizing renderer styles)
   if(TARGET stipple::${lib})
