@@ -11,6 +11,7 @@
 
 #include "atomic_output.hpp"
 #include "command.hpp"
+#include "mesh_file.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "sizing_args.hpp"
@@ -120,12 +121,12 @@ int run_mesh(const MeshArgs& args) {
 
   const TriangleMesh mesh = delaunay_mesh(samples);
   write_text(args.output, [&](std::ostream& out) {
-    extension == ".off" ? write_off(out, mesh) : write_obj(out, mesh);
+    extension == ".off" ? write_mesh_off(out, mesh) : write_mesh_obj(out, mesh);
   });
   if (!args.svg.empty()) {
     MeshSvgOptions svg;
     svg.border = after.border;
-    write_text(args.svg, [&](std::ostream& out) { write_svg(out, mesh, domain, svg); });
+    write_text(args.svg, [&](std::ostream& out) { write_mesh_svg(out, mesh, domain, svg); });
   }
   if (!args.points_output.empty()) write_points_file(args.points_output, samples);
 

@@ -1,12 +1,10 @@
-// The Delaunay mesh and its writers.
+// The Delaunay mesh.
 
 #include "stipple/sampling/mesh.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "stipple/sampling/random.hpp"
@@ -72,63 +70,6 @@ TEST(DelaunayMesh, DegenerateInputs) {
   int copies = 0;
   for (std::uint32_t v : mesh.triangles[0]) copies += v == 1 || v == 3;
   EXPECT_EQ(copies, 1);
-}
-
-TEST(MeshWriters, OffRoundTripsExactly) {
-  const auto samples = random_points(50, 9);
-  const TriangleMesh mesh = delaunay_mesh(samples);
-  std::ostringstream out;
-  write_off(out, mesh);
-  std::istringstream in(out.str());
-  std::string magic;
-  std::size_t nv, nf, ne;
-  in >> magic >> nv >> nf >> ne;
-  EXPECT_EQ(magic, "OFF");
-  ASSERT_EQ(nv, samples.size());
-  ASSERT_EQ(nf, mesh.triangles.size());
-  for (std::size_t i = 0; i < nv; ++i) {
-    double x, y, z;
-    in >> x >> y >> z;
-    EXPECT_EQ(x, samples[i].x);
-    EXPECT_EQ(y, samples[i].y);
-    EXPECT_EQ(z, 0);
-  }
-  for (std::size_t t = 0; t < nf; ++t) {
-    int k;
-    std::uint32_t a, b, c;
-    in >> k >> a >> b >> c;
-    EXPECT_EQ(k, 3);
-    EXPECT_EQ(a, mesh.triangles[t][0]);
-    EXPECT_EQ(c, mesh.triangles[t][2]);
-  }
-  EXPECT_TRUE(in);
-}
-
-TEST(MeshWriters, ObjIsOneBased) {
-  const std::vector<Sample> s{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
-  std::ostringstream out;
-  write_obj(out, delaunay_mesh(s));
-  const std::string text = out.str();
-  EXPECT_NE(text.find("v 1 0 0\n"), std::string::npos);
-  EXPECT_NE(text.find("f "), std::string::npos);
-  EXPECT_EQ(text.find(" 0 1 2\n"), std::string::npos);  // no 0-based face
-}
-
-TEST(MeshWriters, SvgHasEveryVertexAndGreysTheBorder) {
-  const auto samples = random_points(80, 2);
-  const TriangleMesh mesh = delaunay_mesh(samples);
-  std::ostringstream plain, banded;
-  write_svg(plain, mesh, {10, 7});
-  MeshSvgOptions options;
-  options.border = 1;
-  write_svg(banded, mesh, {10, 7}, options);
-  std::size_t circles = 0;
-  for (std::size_t at = 0; (at = plain.str().find("<circle", at)) != std::string::npos; ++at)
-    ++circles;
-  EXPECT_EQ(circles, samples.size());
-  EXPECT_EQ(plain.str().find("#bbb"), std::string::npos);
-  EXPECT_NE(banded.str().find("#bbb"), std::string::npos);
-  EXPECT_THROW(write_svg(plain, mesh, {0, 7}), InvalidArgument);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #pragma once
 // The Delaunay triangulation of a sample as a plain indexed mesh (the paper's meshing
-// application, section 6.2), and text writers for it: OFF, OBJ and SVG.
+// application, section 6.2), as plain data. Writing it to files (OFF, OBJ, SVG) is left to
+// the command line (app/mesh_file.hpp).
 
 #include <array>
 #include <cstdint>
-#include <ostream>
 #include <span>
 #include <vector>
 
@@ -28,21 +28,5 @@ struct TriangleMesh {
 /// the valid triangulations). Fewer than three affinely independent points give no triangle.
 /// Throws InvalidArgument beyond 2^32 - 1 samples.
 TriangleMesh delaunay_mesh(std::span<const Sample> samples);
-
-/// OFF (vertices with z = 0, then triangles). Numbers are written to round-trip exactly.
-void write_off(std::ostream& out, const TriangleMesh& mesh);
-/// Wavefront OBJ ("v x y 0" and 1-based "f a b c").
-void write_obj(std::ostream& out, const TriangleMesh& mesh);
-
-struct MeshSvgOptions {
-  /// Triangles with a vertex closer than this to the domain's sides are drawn in grey: they are
-  /// the ones the quality figures leave out. 0 draws every triangle alike.
-  double border = 0;
-  /// Output width in SVG pixels; the height follows the domain's aspect ratio.
-  double pixels_wide = 800;
-};
-/// The domain outline, the triangles' edges and the vertices, y down like the points file.
-void write_svg(std::ostream& out, const TriangleMesh& mesh, const Domain& domain,
-               const MeshSvgOptions& options = {});
 
 }  // namespace stipple
