@@ -1,10 +1,14 @@
 #include "stipple/imageio/image_io.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "backend.hpp"
@@ -71,16 +75,77 @@ Plugin& plugin() {
   return p;
 }
 
+// Decoders inside OpenImageIO 2.4 (libpng, libtiff, ...) print "libpng error: ..." on stderr
+// before OpenImageIO reports the same failure; the reader's one-line error is what a caller
+// should show, so the process's stderr goes to /dev/null while OpenImageIO loads, opens, reads
+// or closes a file. Nested and concurrent scopes share one redirection: the first saves and
+// redirects stderr, the last restores it.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    const std::lock_guard lock(mutex_);
+    if (depth_++ > 0) return;
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    const std::lock_guard lock(mutex_);
+    if (--depth_ > 0 || saved_ < 0) return;
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  static inline std::mutex mutex_;
+  static inline int depth_ = 0;
+  static inline int saved_ = -1;
+};
+
+/// An OpenImageIO reader whose every call, and its closing, runs under QuietStderr.
+class QuietReader final : public ImageReader {
+ public:
+  explicit QuietReader(std::unique_ptr<ImageReader> reader) : reader_(std::move(reader)) {}
+  ~QuietReader() override {
+    const QuietStderr quiet;
+    reader_.reset();
+  }
+  const ImageHeader& header() const override { return reader_->header(); }
+  bool read_rows(int y0, int y1, float* out) override {
+    const QuietStderr quiet;
+    return reader_->read_rows(y0, y1, out);
+  }
+  bool read_all(float* out) override {
+    const QuietStderr quiet;
+    return reader_->read_all(out);
+  }
+  std::string error() override {
+    const QuietStderr quiet;
+    return reader_->error();
+  }
+
+ private:
+  std::unique_ptr<ImageReader> reader_;
+};
+
 }  // namespace
 
 std::unique_ptr<ImageReader> open_image_with_openimageio(const fs::path& path,
                                                          std::string& error) {
+  const QuietStderr quiet;
   Plugin& p = plugin();
   if (!p.backend) {
     error = p.error;
     return nullptr;
   }
-  return p.backend->open(path, error);
+  auto reader = p.backend->open(path, error);
+  if (!reader) return nullptr;
+  return std::make_unique<QuietReader>(std::move(reader));
 }
 
 std::unique_ptr<ImageReader> open_image(const fs::path& path, std::string& error) {

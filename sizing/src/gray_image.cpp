@@ -3,11 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <system_error>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "stipple/imageio/image_io.hpp"
 #include "stipple/sampling/types.hpp"
@@ -56,31 +52,6 @@ void apply_exif_orientation(int orientation, int& width, int& height,
 
 namespace {
 
-// Decoders inside OpenImageIO 2.4 (libpng, libtiff, ...) print "libpng error: ..." on stderr
-// before OpenImageIO reports the same failure; our error is the one line a user should see,
-// so stderr is silenced while a file is decoded.
-class QuietStderr {
- public:
-  QuietStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-  }
-  ~QuietStderr() {
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
-
 void check_tone(const ToneOptions& t) {
   auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(t.black_point) || !finite(t.white_point) || t.black_point < 0 ||
@@ -110,7 +81,6 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   if (ec) throw ImageError(path, "cannot read: " + ec.message());
   if (size == 0) throw ImageError(path, "empty file");
 
-  const QuietStderr quiet;
   std::string why;
   auto in = imageio::open_image(path, why);
   if (!in) throw ImageError(path, why);

@@ -206,6 +206,34 @@ TEST(PngReader, TruncatedFileFailsWithAReason) {
   EXPECT_FALSE(error.empty());
 }
 
+// libpng inside OpenImageIO prints "libpng error: ..." for a damaged file; the reason must
+// come only through error(), and stderr must work again afterwards.
+TEST(ImageIo, DamagedFilesPrintNothing) {
+  TempDir dir;
+  const fs::path whole = dir.path() / "whole.png", cut = dir.path() / "cut.png";
+  write_png(whole, {64, 64, PNG_COLOR_TYPE_RGB, 8});
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
+  std::vector<float> rows(std::size_t(64) * 64 * 3);
+  std::string error, reasons;
+  bool opened = true, failed = true;
+  testing::internal::CaptureStderr();
+  for (auto open : {&open_image, &open_image_with_openimageio}) {
+    auto reader = open(cut, error);
+    opened = opened && reader;
+    if (!reader) continue;
+    failed = failed && !reader->read_rows(0, 64, rows.data());
+    reasons += reader->error() + "\n";
+  }
+  std::fputs("stderr still works\n", stderr);
+  std::fflush(stderr);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "stderr still works\n");
+  EXPECT_TRUE(opened) << error;  // the header is intact
+  EXPECT_TRUE(failed);
+  EXPECT_NE(reasons.find("end of file"), std::string::npos) << reasons;
+}
+
 // Each test runs in its own process (gtest_discover_tests), so the plugin starts unloaded.
 TEST(ImageIo, OpenImageIOLoadsOnlyForFormatsThatNeedIt) {
   TempDir dir;

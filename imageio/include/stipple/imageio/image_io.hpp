@@ -39,7 +39,10 @@ class ImageReader {
 };
 
 /// Opens `path` for reading. On failure returns null and sets `error` to a one-line reason
-/// (without the path).
+/// (without the path). Opening, reading and closing print nothing: the decoders inside
+/// OpenImageIO (libpng, libtiff, ...) write their own messages to stderr, so the process's
+/// stderr goes to /dev/null while they run (output of other threads meanwhile is lost too);
+/// `error` and error() carry the reason instead.
 std::unique_ptr<ImageReader> open_image(const std::filesystem::path& path, std::string& error);
 
 /// The same through OpenImageIO whatever the format (for tests that compare the two).
