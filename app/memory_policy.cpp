@@ -6,9 +6,10 @@
 #if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #define STIPPLE_GLIBC_HEAP 1
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
+
+#include "stipple/sampling/huge_pages.hpp"
 
 namespace stipple::app {
 
@@ -27,10 +28,11 @@ void use_fast_heap(unsigned long huge_bytes) {
   mallopt(M_TOP_PAD, 0);
   void* block = std::malloc(huge_bytes);
   if (!block) return;
-  constexpr std::uintptr_t page = std::uintptr_t(2) << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(block) + page - 1) / page * page;
-  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / page * page;
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  // From the block to the heap's top (the break), which the growth may have rounded past it;
+  // nothing when the block was mapped elsewhere after all.
+  const auto from = reinterpret_cast<std::uintptr_t>(block);
+  const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  if (top > from) advise_huge_pages(block, top - from);
   std::free(block);
   mallopt(M_TOP_PAD, 16 << 20);  // later growth, if any, in the usual pages
 #else

@@ -2,36 +2,21 @@
 // An allocator for the sampler's large arrays that asks Linux for transparent huge pages
 // (madvise) before the memory is first touched. The sampler reads these arrays at random
 // (darts land anywhere), and with 4 KiB pages nearly every dart also misses the TLB; 2 MiB
-// pages remove most of those misses. Small arrays and other systems use plain new.
+// pages remove most of those misses (see stipple/sampling/huge_pages.hpp). Small arrays and
+// other systems use plain new.
 
 #include <cstddef>
-#include <cstdint>
 #include <new>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "stipple/sampling/huge_pages.hpp"
 
 namespace stipple::detail {
-
-/// Asks for huge pages over the whole 2 MiB pages inside [p, p + bytes) that are not yet
-/// touched (for a buffer allocated elsewhere, e.g. a std::vector that is returned).
-inline void advise_huge_pages(void* p, std::size_t bytes) {
-#if defined(__linux__)
-  constexpr std::uintptr_t page = std::uintptr_t(2) << 20;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
-  if (end > begin) {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice: may be ignored
-  }
-#endif
-}
 
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
-  static constexpr std::size_t huge_page = std::size_t(2) << 20;
+  static constexpr std::size_t huge_page = huge_page_bytes;
   // From one huge page up (a smaller array holds no whole one): one fault per 2 MiB beats
   // 512 faults of 4 KiB (a fault costs microseconds in a virtual machine).
   static constexpr std::size_t threshold = huge_page;

@@ -147,7 +147,7 @@ class Sampler {
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
     out.reserve(count_);
-    detail::advise_huge_pages(out.data(), count_ * sizeof(Sample));
+    advise_huge_pages(out.data(), count_ * sizeof(Sample));
     for (std::size_t k = 0; k < cells_.size(); ++k) {
       if (std::isfinite(cells_[k].x)) out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
     }

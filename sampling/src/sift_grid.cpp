@@ -229,7 +229,7 @@ class GridSifter {
     if (options_.validate_triangulation) stats.triangulation_valid = grid_valid();
     std::vector<Sample> out;
     out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
-    detail::advise_huge_pages(out.data(), out.capacity() * sizeof(Sample));
+    advise_huge_pages(out.data(), out.capacity() * sizeof(Sample));
     const std::span<const Sample> input = samples_.input(), added = samples_.added();
     for (std::size_t i = 0; i < input.size(); ++i) {
       if (alive_[i]) out.push_back(input[i]);

@@ -7,7 +7,7 @@ foreach(test ${tests})
 endforeach()
 
 # The process's heap policy, in a process of its own (it changes malloc for good).
-stipple_add_gtest(memory_policy_test.cpp)
+stipple_add_gtest(memory_policy_test.cpp LIBS stipple::sampling)
 target_sources(app_memory_policy_test PRIVATE ${CMAKE_SOURCE_DIR}/app/memory_policy.cpp)
 target_include_directories(app_memory_policy_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
 
