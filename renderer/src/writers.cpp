@@ -1,6 +1,7 @@
 #include "stipple/renderer/writers.hpp"
 
 #include "stipple/imageio/image_io.hpp"
+#include "stipple/sampling/huge_pages.hpp"
 
 #include "png.hpp"
 #include "raster.hpp"
@@ -21,8 +22,6 @@
 #include <span>
 #include <vector>
 #include <string_view>
-
-#include <sys/mman.h>
 
 namespace stipple::renderer {
 
@@ -316,13 +315,10 @@ using PixelBuffer = std::unique_ptr<unsigned char[], FreeDeleter>;
 // An uninitialized buffer for a full page. Large pages are asked for in huge pages where the
 // kernel offers them: first touching 22 MB in 4 kB pages costs more than drawing 40k dots.
 PixelBuffer page_buffer(std::size_t bytes) {
-  constexpr std::size_t kHuge = std::size_t(2) << 20;
-  const std::size_t size = (bytes + kHuge - 1) / kHuge * kHuge;
-  PixelBuffer p(static_cast<unsigned char*>(std::aligned_alloc(kHuge, size)));
+  const std::size_t size = (bytes + huge_page_bytes - 1) / huge_page_bytes * huge_page_bytes;
+  PixelBuffer p(static_cast<unsigned char*>(std::aligned_alloc(huge_page_bytes, size)));
   if (!p) throw RenderError("not enough memory for a raster of " + std::to_string(bytes) + " bytes");
-#ifdef MADV_HUGEPAGE
-  madvise(p.get(), size, MADV_HUGEPAGE);  // advice only; failure changes nothing
-#endif
+  advise_huge_pages(p.get(), size);  // whole huge pages: aligned, and size rounded up to them
   return p;
 }
 
