@@ -8,4 +8,4 @@ add_library(stipple::sizing ALIAS stipple_sizing)
 target_include_directories(stipple_sizing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(stipple_sizing SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(stipple_sizing PUBLIC stipple::sampling
-                                     PRIVATE stipple::imageio ${OpenCV_LIBS} stipple_warnings)
+                                     PRIVATE stipple::imageio ${OpenCV_LIBS} TBB::tbb stipple_warnings)

@@ -26,8 +26,7 @@ double linear_to_srgb(double l) {
   return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
 }
 
-void apply_exif_orientation(int orientation, int& width, int& height,
-                            std::vector<float>& values) {
+void apply_exif_orientation(int orientation, int& width, int& height, std::vector<float>& values) {
   if (orientation <= 1 || orientation > 8) return;
   const int w = width, h = height;
   const bool swap = orientation >= 5;
@@ -38,13 +37,32 @@ void apply_exif_orientation(int orientation, int& width, int& height,
       // (sx, sy): the stored pixel shown at display position (x, y).
       int sx = x, sy = y;
       switch (orientation) {
-        case 2: sx = w - 1 - x; break;
-        case 3: sx = w - 1 - x; sy = h - 1 - y; break;
-        case 4: sy = h - 1 - y; break;
-        case 5: sx = y; sy = x; break;
-        case 6: sx = y; sy = h - 1 - x; break;
-        case 7: sx = w - 1 - y; sy = h - 1 - x; break;
-        case 8: sx = w - 1 - y; sy = x; break;
+        case 2:
+          sx = w - 1 - x;
+          break;
+        case 3:
+          sx = w - 1 - x;
+          sy = h - 1 - y;
+          break;
+        case 4:
+          sy = h - 1 - y;
+          break;
+        case 5:
+          sx = y;
+          sy = x;
+          break;
+        case 6:
+          sx = y;
+          sy = h - 1 - x;
+          break;
+        case 7:
+          sx = w - 1 - y;
+          sy = h - 1 - x;
+          break;
+        case 8:
+          sx = w - 1 - y;
+          sy = x;
+          break;
       }
       out[std::size_t(y) * ow + x] = values[std::size_t(sy) * w + sx];
     }
@@ -83,8 +101,8 @@ class QuietStderr {
 
 void check_tone(const ToneOptions& t) {
   auto finite = [](double v) { return std::isfinite(v); };
-  if (!finite(t.black_point) || !finite(t.white_point) || t.black_point < 0 ||
-      t.white_point > 1 || t.white_point <= t.black_point) {
+  if (!finite(t.black_point) || !finite(t.white_point) || t.black_point < 0 || t.white_point > 1 ||
+      t.white_point <= t.black_point) {
     throw InvalidArgument("levels need 0 <= black point < white point <= 1");
   }
   if (!finite(t.gamma) || t.gamma <= 0) throw InvalidArgument("gamma must be > 0");
@@ -155,13 +173,38 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
                          0.7152 * srgb_to_linear(tone.paper[1]) +
                          0.0722 * srgb_to_linear(tone.paper[2]);
 
+  const double paper_luma = 0.299 * tone.paper[0] + 0.587 * tone.paper[1] + 0.114 * tone.paper[2];
+
   const int w = spec.width, h = spec.height;
   std::vector<float> gray(std::size_t(w) * h);
+  // Rec. 601 luma of the encoded values, over the paper in encoded values, then decoded.
+  auto encoded_luma = [&](const float* p) {
+    double luma;
+    if (linear) {
+      luma = color_channels == 3
+                 ? 0.299 * linear_to_srgb(clean(p[0])) + 0.587 * linear_to_srgb(clean(p[1])) +
+                       0.114 * linear_to_srgb(clean(p[2]))
+                 : linear_to_srgb(clean(p[0]));
+    } else {
+      luma = color_channels == 3 ? 0.299 * clean(p[0]) + 0.587 * clean(p[1]) + 0.114 * clean(p[2])
+                                 : double(clean(p[0]));
+    }
+    if (alpha >= 0) {
+      const double a = clean(p[alpha]);
+      luma = straight_alpha ? luma * a + paper_luma * (1 - a)
+                            : std::min(1.0, luma + paper_luma * (1 - a));
+    }
+    return srgb_to_linear(std::clamp(luma, 0.0, 1.0));
+  };
   auto convert_rows = [&](const std::vector<float>& buf, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* row = buf.data() + std::size_t(y - y0) * w * nc;
       for (int x = 0; x < w; ++x) {
         const float* p = row + std::size_t(x) * nc;
+        if (tone.encoded_luma) {
+          gray[std::size_t(y) * w + x] = float(encoded_luma(p));
+          continue;
+        }
         double y_lin;
         if (color_channels == 3) {
           y_lin = 0.2126 * to_linear(p[0]) + 0.7152 * to_linear(p[1]) + 0.0722 * to_linear(p[2]);

@@ -5,14 +5,50 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "stipple/sampling/types.hpp"
 
 namespace stipple::sizing {
 
-double sampling_cell_side(double rmin) { return std::max(1.0, rmin / std::numbers::sqrt2); }
+double sampling_cell_side(double rmin) {
+  return std::max(1.0, rmin / std::numbers::sqrt2);
+}
 
-stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast) {
+void limit_slope(std::vector<float>& radii, int columns, int rows, double cell_width,
+                 double cell_height, double max_slope) {
+  if (!(std::isfinite(max_slope) && max_slope >= 0))
+    throw InvalidArgument("the sizing field's slope limit must be finite and >= 0");
+  if (radii.size() != std::size_t(columns) * std::size_t(rows))
+    throw InvalidArgument("limit_slope: radii do not match the grid");
+  if (max_slope == 0) return;
+  // A 5 x 5 chamfer: two raster passes over the half-neighbourhoods propagate the cones
+  // r(y) + L d(x, y) exactly for d the chamfer distance (at most 3% above Euclidean).
+  struct Step {
+    int di, dj;
+    float cost;
+  };
+  std::vector<Step> forward;
+  for (const auto& [di, dj] :
+       {std::pair{-1, 0}, {-2, -1}, {-1, -1}, {0, -1}, {1, -1}, {2, -1}, {-1, -2}, {1, -2}}) {
+    forward.push_back({di, dj, float(max_slope * std::hypot(di * cell_width, dj * cell_height))});
+  }
+  const auto at = [&](int i, int j) -> float& { return radii[std::size_t(j) * columns + i]; };
+  const auto relax = [&](int i, int j, int di, int dj, float cost) {
+    const int ni = i + di, nj = j + dj;
+    if (ni < 0 || nj < 0 || ni >= columns || nj >= rows) return;
+    at(i, j) = std::min(at(i, j), at(ni, nj) + cost);
+  };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i)
+      for (const Step& s : forward) relax(i, j, s.di, s.dj, s.cost);
+  for (int j = rows - 1; j >= 0; --j)
+    for (int i = columns - 1; i >= 0; --i)
+      for (const Step& s : forward) relax(i, j, -s.di, -s.dj, s.cost);
+}
+
+stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast,
+                                           double max_slope) {
   if (image.empty() || image.values.size() != std::size_t(image.width) * image.height)
     throw InvalidArgument("sizing field: empty image");
   if (!std::isfinite(rmin) || rmin <= 0) throw InvalidArgument("rmin must be finite and > 0");
@@ -35,8 +71,10 @@ stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, 
     const double gv = std::clamp(double(v), 0.0, 1.0);
     v = float(rmin * (1.0 + contrast * gv * gv));
   }
-  return stipple::GridSizing(columns, rows, double(image.width) / columns,
-                             double(image.height) / rows, std::move(g));
+  const double cell_width = double(image.width) / columns;
+  const double cell_height = double(image.height) / rows;
+  limit_slope(g, columns, rows, cell_width, cell_height, max_slope);
+  return stipple::GridSizing(columns, rows, cell_width, cell_height, std::move(g));
 }
 
 double coverage_matched_gray(double g, double contrast, double rho, double dot_scale) {
@@ -51,8 +89,7 @@ double coverage_matched_gray(double g, double contrast, double rho, double dot_s
   return std::clamp(std::sqrt(std::max(0.0, g2)), 0.0, 1.0);
 }
 
-GrayImage coverage_matched(const GrayImage& image, double contrast, double rho,
-                           double dot_scale) {
+GrayImage coverage_matched(const GrayImage& image, double contrast, double rho, double dot_scale) {
   GrayImage out = image;
   // A lookup table: photos have millions of pixels and the curve is smooth.
   constexpr int n = 4096;

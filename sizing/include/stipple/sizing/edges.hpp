@@ -25,6 +25,15 @@ struct EdgeOptions {
   double min_length = 0.02;
   /// Douglas-Peucker tolerance, in working pixels.
   double simplify = 0.7;
+  /// > 0: strokes follow the edge at sub-pixel precision instead of the pixel staircase: each
+  /// traced pixel moves to the peak of the gradient magnitude across the edge (a parabola
+  /// through three samples along the gradient), and the chain is smoothed by a Gaussian of
+  /// this many traced points along it (before `simplify`).
+  double smoothing = 0;
+  /// Moves every stroke vertex this far (input pixels) across the edge, to its darker side:
+  /// with half the stroke width, the stroke lies on the dark side and adds no ink to the
+  /// light one (no dark rim on a light area). 0 leaves strokes on the edge.
+  double dark_side_offset = 0;
 };
 
 /// Canny edges (automatic thresholds) traced into polylines: every edge pixel belongs to one

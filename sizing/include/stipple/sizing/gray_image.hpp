@@ -25,6 +25,11 @@ struct ToneOptions {
   bool invert = false;
   /// Color that transparent pixels show: sRGB-encoded, each in [0, 1].
   std::array<double, 3> paper = {1.0, 1.0, 1.0};
+  /// How colour becomes luminance Y. false: Rec. 709 weights on linear values (physical
+  /// luminance). true: Rec. 601 luma of the sRGB-encoded values (0.299 R' + 0.587 G' +
+  /// 0.114 B', composited over the paper in encoded values), decoded to linear: the gray
+  /// that `stipple tone` measures, so ink matched to it is judged by the same numbers.
+  bool encoded_luma = false;
 };
 
 /// Limits that keep a hostile file (a decompression bomb) from exhausting memory: checked

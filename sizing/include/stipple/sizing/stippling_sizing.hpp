@@ -18,7 +18,19 @@ double sampling_cell_side(double rmin);
 /// (a whole number of cells spans each side); when they are larger than a pixel, g is the
 /// area average of the pixels they cover. Throws stipple::InvalidArgument for an empty image,
 /// rmin not finite and > 0, or contrast not finite and >= 0.
-stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast);
+/// With `max_slope` L > 0 the radii are then limited to their lower Lipschitz envelope,
+/// r'(x) = min_y r(y) + L |x - y| (distances between cell centers, 5 x 5 chamfer: within 3% of
+/// Euclidean), so that r'(x) <= r'(y) + L |x - y|. A disk of a light area then reaches past a
+/// tone edge by at most the dark side's own radius (r - d <= r_dark + (L - 1) d), and the
+/// dark side of the edge keeps its dots instead of a white halo. L = 0 leaves r as it is.
+stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast,
+                                           double max_slope = 0);
+
+/// The Lipschitz limit on its own: row-major `columns` x `rows` radii on cells of
+/// cell_width x cell_height, in place. Exposed for tests. Throws InvalidArgument unless
+/// max_slope is finite and >= 0.
+void limit_slope(std::vector<float>& radii, int columns, int rows, double cell_width,
+                 double cell_height, double max_slope);
 
 /// A tone curve for the gray values, so that a sifted sample drawn as dots of radius
 /// `dot_scale * rmin` has about the ink coverage 1 - g. With r = rmin (1 + A g'^2) and density
