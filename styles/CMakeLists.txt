@@ -14,7 +14,7 @@ add_custom_command(
   COMMENT "Embedding the style presets"
   VERBATIM)
 
-add_library(stipple_styles STATIC src/style.cpp src/load.cpp ${styles_embedded})
+add_library(stipple_styles STATIC src/style.cpp src/keys.cpp src/load.cpp ${styles_embedded})
 add_library(stipple::styles ALIAS stipple_styles)
 target_include_directories(stipple_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -23,7 +23,8 @@ target_link_libraries(stipple_styles PRIVATE tomlplusplus::tomlplusplus stipple_
 # For the libFuzzer target in tests/styles (clang only): the same sources with coverage
 # instrumentation, toml++ compiled in header-only so its parser is instrumented too.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_library(stipple_styles_fuzzing STATIC src/style.cpp src/load.cpp ${styles_embedded})
+  add_library(stipple_styles_fuzzing STATIC src/style.cpp src/keys.cpp src/load.cpp
+                                           ${styles_embedded})
   target_include_directories(stipple_styles_fuzzing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   get_target_property(toml_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)

@@ -3,10 +3,11 @@
 // the way back (Style -> TOML) for `stipple styles show` and for recording in outputs.
 //
 // A preset file has optional top-level `name`, `description` and `inherits` strings and the
-// tables [tone] [density] [dots] [edges] [paper] [page] [sampling] [svg], whose keys are the
-// fields of style.hpp (same names, same units; colors are "#rrggbb" strings or names, enums
-// are their names as strings, page.width/height a number or "auto"). Keys a file leaves out
-// keep the value of its parent, or of `Style{}` (the paper preset) without a parent.
+// tables [tone] [density] [dots] [edges] [paper] [page] [sampling] [svg], whose keys are
+// declared in style_keys.def, as are the fields of Style (same names, same units; colors are
+// "#rrggbb" strings or names, enums are their names as strings, page.width/height a number or
+// "auto"). Keys a file leaves out keep the value of its parent, or of `Style{}` (the paper
+// preset) without a parent.
 //
 // Guarantees:
 // - Every mistake throws StyleError with what() == "FILE:LINE:COLUMN: message" pointing at
@@ -68,11 +69,11 @@ struct TomlOptions {
   /// What outputs should record: it reproduces the same settings even if the parent changes
   /// or is gone. Loading it back gives the same Style except `inherits` is empty.
   bool standalone = false;
-  /// A comment after each key with its unit and range.
+  /// A comment after each key: the values it accepts and its help line (style_keys.def).
   bool comments = false;
 };
 
-/// The effective style as a complete preset: every key, in the order of style.hpp. Loading it
+/// The effective style as a complete preset: every key, in the order of style_keys.def. Loading it
 /// back (load_style_text) gives an equal Style.
 std::string to_toml(const Style& style, const TomlOptions& options = {});
 
