@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <type_traits>
 
 namespace stipple::styles::detail {
@@ -71,6 +72,16 @@ struct Range {
            (high_open ? x < high : x <= high);
   }
 };
+
+// For values in messages: as plain_number, but 0.0001 rather than 1e-04.
+std::string readable_number(double value) {
+  const double magnitude = std::fabs(value);
+  if (!(magnitude >= 1e-6 && magnitude < 1e15)) return plain_number(value);
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  return std::string(buffer, result.ptr);
+}
 
 std::string format_value(const Value& value) {
   if (value.type == Value::Type::integer) return std::to_string(value.integer);
@@ -356,8 +367,8 @@ void Layer::apply(Style& style, const Field& field, const Value& value) {
 
 // The involved key set last in this layer; none set here (only possible for a Style built in
 // code, as every parent passed its own checks) blames the layer's file.
-Layer::Blame Layer::blame(std::initializer_list<std::string_view> keys) const {
-  Blame blame{{file_, 0, 0}, *keys.begin()};
+Layer::Blame Layer::blame(const std::vector<std::string_view>& keys) const {
+  Blame blame{{file_, 0, 0}, keys.front()};
   int latest = 0;
   for (std::string_view key : keys) {
     auto it = set_at_.find(key);
@@ -390,6 +401,42 @@ void Layer::check(const Style& style) const {
                                         plain_number(*length));
     }
   }
+
+  // The renderer takes these lengths as multiples of the spacing (app/render_style.cpp) and
+  // refuses a dot radius or an edge width beyond 10 spacings, or a ratio that overflows or
+  // underflows. Checked here, the error names the key the user set (the one set last), not a
+  // render flag such as --dot-scale that the ratio stands for.
+  constexpr Range up_to_ten{0, 10, true, false};
+  constexpr Range positive{0, std::numeric_limits<double>::infinity(), true, true};
+  struct Involved {
+    std::string_view key;
+    std::string value;  // as the message shows it
+  };
+  auto check_ratio = [&](std::string_view length_key, double length, const Range& range,
+                         const std::vector<Involved>& involved) {
+    const double ratio = length / style.density.spacing;
+    if (range.contains(ratio)) return;
+    std::vector<std::string_view> keys;
+    for (const Involved& i : involved) keys.push_back(i.key);
+    const Blame b = blame(keys);
+    const auto blamed = std::find_if(involved.begin(), involved.end(),
+                                     [&](const Involved& i) { return i.key == b.key; });
+    fail(Kind::out_of_range, b.where,
+         std::string(blamed->key) + " = " + blamed->value + " makes " + std::string(length_key) +
+             " / density.spacing = " + readable_number(ratio) + ", which must be in " +
+             range.text());
+  };
+  const Involved spacing{"density.spacing", readable_number(style.density.spacing)};
+  if (style.dots.radius_mode == RadiusMode::absolute) {
+    check_ratio("dots.radius", style.dots.radius, up_to_ten,
+                {{"dots.radius", readable_number(style.dots.radius)},
+                 spacing,
+                 {"dots.radius_mode", "absolute"}});
+  }
+  check_ratio("edges.width", style.edges.width, up_to_ten,
+              {{"edges.width", readable_number(style.edges.width)}, spacing});
+  check_ratio("svg.pen_width", style.svg.pen_width, positive,
+              {{"svg.pen_width", readable_number(style.svg.pen_width)}, spacing});
 }
 
 // --- helpers the loader shares ------------------------------------------------------------

@@ -72,7 +72,7 @@ class Layer {
     Location where;
     std::string_view key;
   };
-  Blame blame(std::initializer_list<std::string_view> keys) const;
+  Blame blame(const std::vector<std::string_view>& keys) const;  // keys: not empty
 
   std::string file_;
   std::map<std::string, std::pair<Location, int>, std::less<>> set_at_;

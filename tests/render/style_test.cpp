@@ -10,6 +10,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <tuple>
 
 #include "image_writer.hpp"
 #include "test_support.hpp"
@@ -212,6 +213,31 @@ TEST_F(RenderStyle, StyleMistakesFailWithTheStylesExitCodes) {
   expect("--set dots.radius=-1", 2, "--set:1:");
   expect("--style paper --ink notacolor", 2, "--ink");
   expect("--dpi 0", 2, "--dpi");
+  // A check on a derived value names the key the user set, not a flag they never gave: the dot
+  // radius in spacings (the --dot-scale flag's value), the edge width in spacings
+  // (--stroke-scale), the raster resolution (--dpi).
+  for (const auto& [set, message, flag] : {
+           std::tuple{"density.spacing=0.0001",
+                      "stipple: error: --set:1:17: density.spacing = 0.0001 makes dots.radius / "
+                      "density.spacing = 9900, which must be in (0, 10]\n",
+                      "--dot-scale"},
+           std::tuple{"edges.width=15",
+                      "stipple: error: --set:1:13: edges.width = 15 makes "
+                      "edges.width / density.spacing = 10.606601717798211, "
+                      "which must be in (0, 10]\n",
+                      "--stroke-scale"},
+           std::tuple{"page.dpi=0.5",
+                      "stipple: error: --set:1:10: page.dpi must be in [1, 10000], got 0.5\n",
+                      "--dpi"},
+       }) {
+    const auto r = run_stipple(base + "--set " + set);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(r.output, message);
+    EXPECT_EQ(r.output.find(flag), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out.png")) << set;
+  }
+  // The flag itself still names the flag, and the key it stands for.
+  expect("--dot-scale 20", 2, "--dot-scale: dots.radius = ");
   write_file(dir / "bad.toml", "[dots]\nradius = \"big\"\n");
   expect("--style " + q(dir / "bad.toml"), 3, "bad.toml:2:");
 }

@@ -84,6 +84,9 @@ TEST(StylesCommand, ErrorsAreOneLineWithTheirExitCode) {
                 "stipple: error: unknown style 'papr' (did you mean 'paper'?); bundled styles: "},
            Case{"styles show paper --set dots.radius=-1", 2,
                 "stipple: error: --set:1:13: dots.radius must be in (0, 1000], got -1\n"},
+           Case{"styles show paper --set density.spacing=0.0001", 2,
+                "stipple: error: --set:1:17: density.spacing = 0.0001 makes dots.radius / "
+                "density.spacing = 9900, which must be in (0, 10]\n"},
            Case{"styles show paper --set dots.radius=1 --set nope=1", 2,
                 "stipple: error: --set:2:1: unknown key 'nope'\n"},
            Case{"styles show '" + data_dir + "/wrong_type.toml'", 3,

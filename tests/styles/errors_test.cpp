@@ -158,6 +158,20 @@ TEST(Errors, ChecksAcrossKeysBlameTheKeySetLast) {
            Case{"[dots]\nradius = 5\nradius_mode = \"relative\"\n", Kind::out_of_range,
                 "t.toml:3:15: dots.radius must be in (0, 4] when dots.radius_mode is relative, "
                 "got 5"},
+           // Lengths the renderer takes in spacings: the message names the key set last and
+           // the ratio it broke, not the render flag (--dot-scale) the ratio stands for.
+           Case{"[dots]\nradius = 2\n[density]\nspacing = 0.1\n", Kind::out_of_range,
+                "t.toml:4:11: density.spacing = 0.1 makes dots.radius / density.spacing = 20, "
+                "which must be in (0, 10]"},
+           Case{"[density]\nspacing = 0.1\n[dots]\nradius = 2\n", Kind::out_of_range,
+                "t.toml:4:10: dots.radius = 2 makes dots.radius / density.spacing = 20, which "
+                "must be in (0, 10]"},
+           Case{"[edges]\nwidth = 30\n", Kind::out_of_range,
+                "t.toml:2:9: edges.width = 30 makes edges.width / density.spacing = "
+                "21.213203435596423, which must be in (0, 10]"},
+           Case{"[svg]\npen_width = 1e-320\n[density]\nspacing = 1e4\n", Kind::out_of_range,
+                "t.toml:4:11: density.spacing = 10000 makes svg.pen_width / density.spacing = 0, "
+                "which must be in (0, inf)"},
        }) {
     expect_error(c);
   }
@@ -194,6 +208,15 @@ TEST(Errors, SetUsesItsPseudoFileTheAssignmentAndTheValueColumn) {
   expect_set_error({"tone.white_point=0.5", "dots.radius=1", "tone.black_point=0.6"},
                    Kind::out_of_range,
                    "--set:3:18: tone.black_point (0.6) must be below tone.white_point (0.5)");
+  expect_set_error({"density.spacing=0.0001"}, Kind::out_of_range,
+                   "--set:1:17: density.spacing = 0.0001 makes dots.radius / density.spacing = "
+                   "9900, which must be in (0, 10]");
+  // Relative radii are not in spacings; switching back to absolute makes them so.
+  expect_set_error({"dots.radius_mode=relative", "dots.radius=3", "density.spacing=0.1",
+                    "dots.radius_mode=absolute"},
+                   Kind::out_of_range,
+                   "--set:4:18: dots.radius_mode = absolute makes dots.radius / density.spacing = "
+                   "30, which must be in (0, 10]");
   expect_set_error({"name=\xff"}, Kind::out_of_range, "--set:1:6: name is not valid UTF-8");
 }
 
