@@ -234,6 +234,8 @@ TEST(Fuzz, MutatedPresetsLoadOrFailCleanly) {
   std::mt19937_64 rng(20240601);
   std::vector<std::string> seeds;
   for (const auto& preset : bundled_presets()) seeds.emplace_back(preset.source);
+  // Every key once: the paper preset leaves them to the built-in defaults.
+  seeds.push_back(to_toml(Style{}));
   seeds.push_back(to_toml(load_style("plotter"), {.standalone = false, .comments = true}));
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(STIPPLE_STYLES_TEST_DIR) + "/regressions")) {

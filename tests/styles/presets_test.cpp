@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "stipple/styles/load.hpp"
 
@@ -76,9 +78,37 @@ TEST(Presets, LooksAreDistinct) {
   }
 }
 
-TEST(Presets, PaperIsFigureOneAndTheDefaults) {
+// Each key's value as to_toml writes it, by dotted key.
+std::map<std::string, std::string> values_by_key(const Style& style) {
+  std::map<std::string, std::string> values;
+  std::istringstream lines(to_toml(style, {.standalone = true, .comments = false}));
+  std::string section;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.size() - 2) + ".";
+      continue;
+    }
+    const auto equals = line.find(" = ");
+    values[section + line.substr(0, equals)] = line.substr(equals + 3);
+  }
+  return values;
+}
+
+// The built-in defaults are the one source of every value: the paper preset only names them.
+TEST(Presets, PaperIsTheBuiltInDefaults) {
+  const auto paper = values_by_key(load_style("paper"));
+  const auto defaults = values_by_key(Style{});
+  ASSERT_EQ(paper.size(), style_keys().size());
+  for (const std::string& key : style_keys()) {
+    ASSERT_TRUE(defaults.count(key) && paper.count(key)) << key;
+    EXPECT_EQ(paper.at(key), defaults.at(key)) << key << ": paper.toml differs from Style{}";
+  }
+  EXPECT_EQ(load_style("paper"), Style{});
+}
+
+TEST(Presets, PaperIsFigureOne) {
   const Style paper = load_style("paper");
-  EXPECT_EQ(paper, Style{});
   EXPECT_DOUBLE_EQ(paper.density.spacing, std::sqrt(2.0));
   EXPECT_EQ(paper.density.unit, Unit::px);
   EXPECT_EQ(paper.tone.contrast, 9.0);
