@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "atomic_output.hpp"
 #include "command.hpp"
 #include "points_file.hpp"
 #include "sizing_args.hpp"
+#include "stipple/renderer/atomic_output.hpp"
 #include "stipple/renderer/plot.hpp"
 #include "stipple/sampling/analysis.hpp"
 
@@ -142,7 +142,7 @@ int run_analyze(const AnalyzeArgs& args) {
     r.list("anisotropy_db", s.anisotropy_db);
   }
   if (!args.plot.empty()) {
-    write_atomically(args.plot, [&](const std::filesystem::path& temporary) {
+    renderer::write_atomically(args.plot, [&](const std::filesystem::path& temporary) {
       renderer::write_analysis_plot(samples, a, temporary);
     });
     r.text("plot", args.plot);

@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "atomic_output.hpp"
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "sizing_args.hpp"
+#include "stipple/renderer/atomic_output.hpp"
 #include "stipple/sampling/analysis.hpp"
 #include "stipple/sampling/delaunay_refinement.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
@@ -53,11 +53,11 @@ void print_quality(const std::string& prefix, const PointSetAnalysis& a) {
 }
 
 void write_text(const std::string& target, const std::function<void(std::ostream&)>& write) {
-  write_atomically(target, [&](const std::filesystem::path& temporary) {
+  renderer::write_atomically(target, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
     write(out);
     out.flush();
-    if (!out) throw CommandError(exit_output, target + ": cannot write");
+    if (!out) throw renderer::OutputError(target, "cannot write");
   });
 }
 

@@ -8,28 +8,24 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <numeric>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <tbb/global_control.h>
 
-#include "atomic_output.hpp"
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "render_pipeline.hpp"
 #include "render_settings.hpp"
 #include "render_style.hpp"
+#include "stipple/renderer/outputs.hpp"
 #include "stipple/renderer/writers.hpp"
 #include "stipple/styles/load.hpp"
 
@@ -112,10 +108,9 @@ int run_render(RenderArgs& args) {
 
   progress.stage("writing");
   auto write_start = std::chrono::steady_clock::now();
-  std::vector<renderer::OutputFormat> formats;
+  std::vector<fs::path> outputs;
   for (const fs::path target : args.outputs) {
-    const auto format = renderer::output_format(target);
-    if (format == renderer::OutputFormat::raster) {
+    if (renderer::output_format(target) == renderer::OutputFormat::raster) {
       const auto raster = renderer::raster_size(result.page);
       if (std::uint64_t(raster.width) * raster.height > renderer::max_raster_pixels) {
         throw CommandError(exit_usage, target.string() + ": a raster of " +
@@ -124,53 +119,13 @@ int run_render(RenderArgs& args) {
                                            " pixels is too large; lower --dpi or --size");
       }
     }
-    formats.push_back(format);
+    outputs.push_back(target);
   }
-  // The outputs are independent files from one drawing: written side by side, one thread a
-  // core, the slowest kinds first (PDF, then rasters, then SVG, a stream of text), so that the
-  // last to finish is a short one. Each writer is deterministic, so the bytes do not depend on
-  // the thread count; the first failure in the order of the -o options is the one reported.
-  std::vector<std::exception_ptr> failures(args.outputs.size());
-  std::vector<std::size_t> by_cost(args.outputs.size());
-  std::iota(by_cost.begin(), by_cost.end(), std::size_t(0));
-  auto cost_rank = [&](std::size_t i) {
-    switch (formats[i]) {
-      case renderer::OutputFormat::pdf:
-        return 0;
-      case renderer::OutputFormat::raster:
-        return 1;
-      case renderer::OutputFormat::svg:
-        return 2;
-    }
-    return 3;
-  };
-  std::stable_sort(by_cost.begin(), by_cost.end(),
-                   [&](std::size_t a, std::size_t b) { return cost_rank(a) < cost_rank(b); });
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k; (k = next++) < args.outputs.size();) {
-      const std::size_t i = by_cost[k];
-      try {
-        write_atomically(args.outputs[i], [&](const fs::path& temporary) {
-          renderer::write_drawing(result.drawing, result.page, temporary, formats[i], result.svg);
-        });
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
-    }
-  };
-  const std::size_t threads = std::min<std::size_t>(
-      args.outputs.size(),
+  // One writer a core (--threads); renderer::OutputError maps to exit_output in main.
+  renderer::write_outputs(
+      result.drawing, result.page, result.svg, outputs,
       std::max<std::size_t>(
           1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-  }
-  for (const auto& failure : failures) {
-    if (failure) std::rethrow_exception(failure);
-  }
   progress.update(double(args.outputs.size()) / double(args.outputs.size() + 1));
   if (!args.points.empty()) write_points_file(args.points, result.samples);
   result.times.write =

@@ -7,7 +7,6 @@
 #include <memory>
 #include <string>
 
-#include "atomic_output.hpp"
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "memory_policy.hpp"
+#include "stipple/renderer/atomic_output.hpp"
 #include "stipple/sampling/types.hpp"
 
 int main(int argc, char** argv) {
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
   } catch (const CommandError& e) {
     std::cerr << "stipple: error: " << e.what() << "\n";
     return e.code();
+  } catch (const stipple::renderer::OutputError& e) {
+    std::cerr << "stipple: error: " << e.what() << "\n";
+    return exit_output;
   } catch (const stipple::InvalidArgument& e) {
     std::cerr << "stipple: error: " << e.what() << "\n";
     return exit_usage;

@@ -7,17 +7,17 @@
 #include <string>
 #include <string_view>
 
-#include "atomic_output.hpp"
 #include "command.hpp"
+#include "stipple/renderer/atomic_output.hpp"
 
 namespace stipple::app {
 
 namespace fs = std::filesystem;
 
 void write_points_file(const fs::path& path, std::span<const Sample> samples) {
-  write_atomically(path, [&](const fs::path& temporary) {
+  renderer::write_atomically(path, [&](const fs::path& temporary) {
     std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) throw CommandError(exit_output, path.string() + ": cannot open for writing");
+    if (!file) throw renderer::OutputError(path, "cannot open for writing");
     std::string buffer;
     buffer.reserve(1 << 16);
     buffer += "x,y,r\n";
@@ -39,7 +39,7 @@ void write_points_file(const fs::path& path, std::span<const Sample> samples) {
     }
     ok = ok && std::fwrite(buffer.data(), 1, buffer.size(), file) == buffer.size();
     ok = (std::fclose(file) == 0) && ok;
-    if (!ok) throw CommandError(exit_output, path.string() + ": write failed (disk full?)");
+    if (!ok) throw renderer::OutputError(path, "write failed (disk full?)");
   });
 }
 

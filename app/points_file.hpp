@@ -10,7 +10,7 @@
 
 namespace stipple::app {
 
-/// Writes atomically (see atomic_output.hpp).
+/// Writes atomically (stipple/renderer/atomic_output.hpp); throws renderer::OutputError.
 void write_points_file(const std::filesystem::path& path, std::span<const Sample> samples);
 
 /// Reads and validates: header `x,y,r`, three finite numbers a line, r > 0, and, when `domain`

@@ -1,6 +1,7 @@
 # stipple::renderer — one list of dots and strokes, several writers (rasters: dots by our own
 # exact-area rasterizer, edges by Cairo, PNG encoded with zlib, TIFF/... through stipple::imageio;
-# SVG streamed by hand; PDF through Cairo). Libraries stay PRIVATE.
+# SVG streamed by hand; PDF through Cairo), and write_outputs, which writes one drawing to
+# several files side by side, each atomically. Libraries stay PRIVATE.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(ZLIB REQUIRED)
@@ -11,4 +12,4 @@ add_library(stipple::renderer ALIAS stipple_renderer)
 target_include_directories(stipple_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stipple_renderer PUBLIC stipple::sampling
                                        PRIVATE PkgConfig::CAIRO stipple::imageio ZLIB::ZLIB
-                                               stipple_warnings)
+                                               Threads::Threads stipple_warnings)
