@@ -36,6 +36,7 @@ foreach(dir imageio sizing renderer styles)
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(pipeline)
 add_subdirectory(app)
 
 if(STIPPLE_BUILD_TESTS)

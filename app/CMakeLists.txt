@@ -7,13 +7,9 @@ list(REMOVE_ITEM app_lib_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Commands are an OBJECT library so their static registrations are always linked in.
 add_library(stipple_app OBJECT ${app_lib_sources})
 target_include_directories(stipple_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stipple_app PUBLIC stipple::sampling CLI11::CLI11 TBB::tbb
+target_link_libraries(stipple_app PUBLIC stipple::pipeline stipple::renderer stipple::styles
+                                         stipple::sizing stipple::sampling CLI11::CLI11 TBB::tbb
                                   PRIVATE stipple_warnings)
-foreach(lib sizing renderer styles)
-  if(TARGET stipple::${lib})
-    target_link_libraries(stipple_app PUBLIC stipple::${lib})
-  endif()
-endforeach()
 
 add_executable(stipple main.cpp)
 target_link_libraries(stipple PRIVATE stipple_app stipple_warnings)

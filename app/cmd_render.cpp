@@ -22,17 +22,23 @@
 #include "command.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
-#include "render_pipeline.hpp"
-#include "render_settings.hpp"
 #include "render_style.hpp"
+#include "stipple/pipeline/errors.hpp"
+#include "stipple/pipeline/render_photo.hpp"
+#include "stipple/pipeline/render_settings.hpp"
+#include "stipple/pipeline/style_settings.hpp"
 #include "stipple/renderer/outputs.hpp"
 #include "stipple/renderer/writers.hpp"
+#include "stipple/sizing/gray_image.hpp"
 #include "stipple/styles/load.hpp"
 
 namespace stipple::app {
 namespace {
 
 namespace fs = std::filesystem;
+using pipeline::PageSize;
+using pipeline::RenderSettings;
+using pipeline::SizeUnit;
 
 struct RenderArgs {
   std::string input;
@@ -53,6 +59,103 @@ std::string number(double value) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", value);
   return text;
+}
+
+// Parses "WxH" followed by mm, in or px. Throws CommandError(exit_usage) for anything else,
+// and for sides that are not finite and > 0.
+PageSize parse_page_size(const std::string& text) {
+  PageSize size;
+  const auto x = text.find('x');
+  std::string rest;
+  try {
+    std::size_t used = 0;
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    size.width = std::stod(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("junk");
+    const std::string tail = text.substr(x + 1);
+    size.height = std::stod(tail, &used);
+    rest = tail.substr(used);
+  } catch (const std::exception&) {
+    throw CommandError(exit_usage,
+                       "--size: expected WxH followed by mm, in or px (e.g. "
+                       "210x297mm), got '" +
+                           text + "'");
+  }
+  if (rest == "mm") {
+    size.unit = SizeUnit::mm;
+  } else if (rest == "in") {
+    size.unit = SizeUnit::in;
+  } else if (rest == "px") {
+    size.unit = SizeUnit::px;
+  } else {
+    throw CommandError(exit_usage, "--size: unit must be mm, in or px, got '" + text + "'");
+  }
+  if (!std::isfinite(size.width) || !std::isfinite(size.height) || size.width <= 0 ||
+      size.height <= 0) {
+    throw CommandError(exit_usage, "--size: both sides must be > 0, got '" + text + "'");
+  }
+  return size;
+}
+
+// A setting out of range, named as the user gave it: by render's flag, or by its style key
+// where no flag sets it alone.
+CommandError usage_error(const pipeline::SettingsError& e) {
+  using pipeline::Setting;
+  const char* name = "";
+  switch (e.setting()) {
+    case Setting::rmin:
+      name = "--rmin";
+      break;
+    case Setting::spacing:
+      name = "density.spacing";
+      break;
+    case Setting::size_by_tone:
+      name = "dots.size_by_tone";
+      break;
+    case Setting::pen_scale:
+      name = "svg.pen_width";
+      break;
+    case Setting::contrast:
+      name = "--contrast";
+      break;
+    case Setting::resolution:
+      name = "--resolution";
+      break;
+    case Setting::dot_scale:
+      name = "--dot-scale";
+      break;
+    case Setting::stroke_scale:
+      name = "--stroke-scale";
+      break;
+    case Setting::dpi:
+      name = "--dpi";
+      break;
+    case Setting::page_size:
+      name = "--size:";
+      break;
+    case Setting::page_margin:
+      name = "page margin";
+      break;
+  }
+  return CommandError(exit_usage, std::string(name) + " " + e.problem());
+}
+
+pipeline::RenderResult render(const fs::path& input, const RenderSettings& settings,
+                              ProgressBar& progress) {
+  try {
+    return pipeline::render_photo(input, settings, progress.stage_callback());
+  } catch (const pipeline::SettingsError& e) {
+    throw usage_error(e);
+  } catch (const pipeline::TooManyDots& e) {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  "this render makes about %.3g dots, more than --max-points %.3g (raise "
+                  "--rmin or lower --resolution)",
+                  e.estimate(), e.limit());
+    throw CommandError(exit_usage, message);
+  } catch (const sizing::ImageError& e) {
+    throw CommandError(exit_input, e.what());
+  }
 }
 
 // The style after --style, --set and the flags; flag mistakes name the flag.
@@ -92,7 +195,7 @@ int run_render(RenderArgs& args) {
   const styles::Style style = effective_style(args);
   RenderSettings base = args.settings;
   base.match_tone = !args.paper_tone;
-  const RenderSettings s = settings_from_style(style, base);
+  const RenderSettings s = pipeline::settings_from_style(style, base);
   for (const auto& out : args.outputs) check_output(out, false);
   if (!args.points.empty()) check_output(args.points, true);
 
@@ -104,7 +207,7 @@ int run_render(RenderArgs& args) {
   recorded.metadata.emplace_back("stipple:resolution", std::to_string(s.resolution));
   if (s.rmin > 0) recorded.metadata.emplace_back("stipple:rmin", number(s.rmin));
   if (!s.match_tone) recorded.metadata.emplace_back("stipple:tone-matching", "off");
-  RenderResult result = render_photo(args.input, recorded, progress);
+  pipeline::RenderResult result = render(args.input, recorded, progress);
 
   progress.stage("writing");
   auto write_start = std::chrono::steady_clock::now();
@@ -146,7 +249,7 @@ int run_render(RenderArgs& args) {
                 result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
                 style.name.c_str(), total);
     if (args.verbose) {
-      const StageTimes& t = result.times;
+      const pipeline::StageTimes& t = result.times;
       std::printf(
           "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
           "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",

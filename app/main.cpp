@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "memory_policy.hpp"
+#include "stipple/pipeline/version.hpp"
 #include "stipple/renderer/atomic_output.hpp"
 #include "stipple/sampling/types.hpp"
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"stipple: turns photographs into stipple art (sifted maximal Poisson disks)",
                "stipple"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "stipple 0.1.0");
+  app.set_version_flag("--version", "stipple " + std::string(stipple::pipeline::version()));
   // Before or after the command's name. The output does not depend on it.
   app.fallthrough();
   unsigned threads = 0;

@@ -24,6 +24,17 @@ void ProgressBar::update(double fraction) {
   draw(fraction);
 }
 
+std::function<void(std::string_view, double)> ProgressBar::stage_callback() {
+  return [this](std::string_view name, double fraction) {
+    if (name != label_) {
+      stage(std::string(name));
+      if (fraction > 0) update(fraction);
+    } else {
+      update(fraction);
+    }
+  };
+}
+
 void ProgressBar::draw(double fraction) {
   fraction = std::clamp(fraction, 0.0, 1.0);
   constexpr int width = 30;

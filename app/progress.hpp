@@ -2,7 +2,9 @@
 // A progress bar on stderr, drawn only when stderr is a terminal, and a summary line.
 
 #include <chrono>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "stipple/sampling/types.hpp"
 
@@ -24,6 +26,9 @@ class ProgressBar {
   ProgressCallback callback() {
     return [this](double f) { update(f); };
   }
+  /// A callback for the pipeline's stages (stipple::pipeline::StageProgress): a name other
+  /// than the current label starts that stage, the same name updates it.
+  std::function<void(std::string_view stage, double fraction)> stage_callback();
   /// Clears the bar's line (before a summary is printed).
   void finish();
 

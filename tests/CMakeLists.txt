@@ -21,6 +21,7 @@ function(stipple_add_gtest source)
     STIPPLE_SHARED_DIR="${STIPPLE_SHARED_DIR}"
     STIPPLE_TEST_DATA_DIR="${STIPPLE_TEST_DATA_DIR}"
     STIPPLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    STIPPLE_VERSION="${PROJECT_VERSION}"
     STIPPLE_BINARY="$<TARGET_FILE:stipple>")
   if(ARG_E2E)
     add_dependencies(${target} stipple)

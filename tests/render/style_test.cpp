@@ -184,7 +184,7 @@ TEST_F(RenderStyle, EveryOutputRecordsTheEffectiveStyleAndSeed) {
   const std::string svg =
       std::regex_replace(read_file(dir / "rec.svg"), std::regex("&quot;"), "\"");
   for (const char* expected : {"name = \"sepia\"", "seed = 42", "gamma = 1.3",
-                               "color = \"#112233\"", "halves.png", "0.1.0"}) {
+                               "color = \"#112233\"", "halves.png", STIPPLE_VERSION}) {
     EXPECT_NE(svg.find(expected), std::string::npos) << expected;
   }
   // The recorded style alone repeats the render: write it out of the SVG and render with it.

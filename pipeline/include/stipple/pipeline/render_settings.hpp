@@ -1,6 +1,7 @@
 #pragma once
-// Everything `stipple render` can be told, as one plain struct. A style preset fills it
-// (render_style.hpp maps a styles::Style onto it); the defaults equal the `paper` preset.
+// Everything the photo -> drawing pipeline can be told, as one plain struct. A style preset
+// fills it (style_settings.hpp maps a styles::Style onto it); the defaults equal the `paper`
+// preset.
 // Units are stated per field; lengths of the drawing are ratios to rmin, so only the
 // spacing needs a unit.
 
@@ -14,7 +15,7 @@
 #include "stipple/sizing/edges.hpp"
 #include "stipple/sizing/gray_image.hpp"
 
-namespace stipple::app {
+namespace stipple::pipeline {
 
 enum class SizeUnit { mm, in, px };
 
@@ -33,10 +34,6 @@ enum class SpacingUnit {
   cell,
   mm,  // millimetres on the printed page (the picture's scale on the page)
 };
-
-/// Parses "WxH" followed by mm, in or px. Throws CommandError(exit_usage) for anything else,
-/// and for sides that are not finite and > 0.
-PageSize parse_page_size(const std::string& text);
 
 struct RenderSettings {
   // --- gray values and sizing field (paper section 6.1)
@@ -97,8 +94,14 @@ struct RenderSettings {
   // --- reproducibility
   /// Recorded in every output (SVG <metadata>, PDF metadata, PNG/TIFF text attributes) so a
   /// render can be repeated exactly: e.g. {"stipple:style", "<effective preset as TOML>"},
-  /// {"stipple:seed", "1"}, {"stipple:version", "0.1.0"}.
+  /// {"stipple:seed", "1"}, {"stipple:version", <version()>}.
   std::vector<std::pair<std::string, std::string>> metadata;
 };
 
-}  // namespace stipple::app
+/// Throws SettingsError (errors.hpp) for the first value out of its range: rmin not finite and
+/// >= 0, spacing and pen_scale not finite and > 0, size_by_tone outside [0, 1], contrast not
+/// finite and >= 0, resolution outside [2, 100000], dot_scale or stroke_scale outside (0, 10].
+/// The page is checked by make_page (page.hpp), once the photo's size is known.
+void validate(const RenderSettings& settings);
+
+}  // namespace stipple::pipeline

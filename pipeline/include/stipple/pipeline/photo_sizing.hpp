@@ -1,0 +1,38 @@
+#pragma once
+// A photo's sizing field, as render_photo samples it. `stipple sample --sizing` and `stipple
+// sift --sizing` take theirs from here too, so a points file sampled by one command is the
+// sample a render of the same photo and settings would draw.
+
+#include <filesystem>
+
+#include "stipple/pipeline/render_settings.hpp"
+#include "stipple/renderer/drawing.hpp"
+#include "stipple/sampling/sizing_field.hpp"
+#include "stipple/sizing/gray_image.hpp"
+
+namespace stipple::pipeline {
+
+/// The photo's gray values as the settings see them: sizing::load_gray_image with
+/// settings.tone. Throws sizing::ImageError for a file that is not a readable image, and
+/// InvalidArgument for tone options out of range.
+sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& settings);
+
+/// rmin in input pixels: settings.rmin when it is > 0, else settings.spacing in its unit
+/// (sampling cells of max(1, long side / resolution) pixels, or mm on `page`).
+double rmin_pixels(const RenderSettings& settings, int image_width, int image_height,
+                   const renderer::Page& page);
+
+/// The field r = rmin (1 + contrast g'^2) over `gray` (domain: gray's pixels). g' is gray
+/// itself, or with match_tone (and contrast > 0 and absolute dot radii) the gray corrected so
+/// that the dots' ink coverage follows 1 - (sRGB-encoded gray) at the density of a sifted
+/// (settings.sift) or maximal sample (sizing::coverage_matched). Deterministic for any thread
+/// count. Throws InvalidArgument for an empty image or rmin not finite and > 0.
+GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& settings,
+                              double rmin);
+
+/// The same from a file, through the same steps as render_photo: validate(settings),
+/// load_photo, make_page, rmin_pixels, then the field. Throws SettingsError,
+/// sizing::ImageError or InvalidArgument.
+GridSizing photo_sizing_field(const std::filesystem::path& photo, const RenderSettings& settings);
+
+}  // namespace stipple::pipeline

@@ -1,0 +1,53 @@
+#pragma once
+// The render pipeline: photo -> gray values -> sizing field -> MPS -> sifting -> edges ->
+// one Drawing on one Page, from which every output is written (renderer/outputs.hpp).
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+#include "stipple/pipeline/render_settings.hpp"
+#include "stipple/renderer/drawing.hpp"
+#include "stipple/sampling/types.hpp"
+#include "stipple/sizing/gray_image.hpp"
+
+namespace stipple::pipeline {
+
+/// Progress of a render: each stage ("loading", "sizing", "sampling", "sifting", "edges", in
+/// this order, those that run) is announced with fraction 0, then reported with fractions in
+/// [0, 1] under the same name; the last call has fraction 1. Called from the rendering
+/// thread only.
+using StageProgress = std::function<void(std::string_view stage, double fraction)>;
+
+/// Seconds per stage; write is left to the caller that writes the outputs.
+struct StageTimes {
+  double load = 0, field = 0, sample = 0, sift = 0, edges = 0, write = 0;
+};
+
+struct RenderResult {
+  int image_width = 0, image_height = 0;  // the oriented photo, pixels
+  double rmin = 0;                        // input pixels
+  std::vector<Sample> samples;            // final dots' centers and disk radii, input pixels
+  std::size_t sampled = 0;                // points of the MPS before sifting
+  renderer::Drawing drawing;              // in plotting order when optimize_travel
+  renderer::Page page;
+  renderer::SvgOptions svg;  // pen width resolved to mm
+  StageTimes times;
+};
+
+/// Runs everything up to (not including) writing. The same photo and settings give the same
+/// result for any thread count; another seed gives another sample. Every dot lies in
+/// [0, image_width] x [0, image_height]. Throws SettingsError for settings out of range
+/// (validate, make_page), TooManyDots above settings.max_points, sizing::ImageError for a
+/// photo that cannot be read, InvalidArgument for other bad options (tone, edges).
+RenderResult render_photo(const std::filesystem::path& photo, const RenderSettings& settings,
+                          const StageProgress& progress = {});
+
+/// The same from gray values already loaded with settings.tone (load_photo); its "loading"
+/// stage only makes the page.
+RenderResult render_photo(const sizing::GrayImage& gray, const RenderSettings& settings,
+                          const StageProgress& progress = {});
+
+}  // namespace stipple::pipeline

@@ -1,0 +1,12 @@
+#pragma once
+// The program's version, recorded in every output. Its one source is project(VERSION) in the
+// top CMakeLists.txt.
+
+#include <string_view>
+
+namespace stipple::pipeline {
+
+/// "MAJOR.MINOR.PATCH", e.g. "0.1.0".
+std::string_view version();
+
+}  // namespace stipple::pipeline

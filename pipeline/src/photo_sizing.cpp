@@ -1,0 +1,63 @@
+#include "stipple/pipeline/photo_sizing.hpp"
+
+#include <algorithm>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "stipple/pipeline/page.hpp"
+#include "stipple/sizing/stippling_sizing.hpp"
+
+namespace stipple::pipeline {
+
+namespace {
+
+// N r^2 / area of a maximal sample, sifted and not (ALGORITHM.md, reference figures).
+constexpr double kSiftedDensity = 0.51;
+constexpr double kMpsDensity = 0.70;
+
+}  // namespace
+
+sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& s) {
+  return sizing::load_gray_image(photo, s.tone);
+}
+
+double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
+                   const renderer::Page& page) {
+  if (s.rmin > 0) return s.rmin;
+  if (s.spacing_unit == SpacingUnit::mm)
+    return s.spacing / mm_per_image_pixel(page, image_width, image_height);
+  const int long_side = std::max(image_width, image_height);
+  return s.spacing * std::max(1.0, double(long_side) / s.resolution);
+}
+
+GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& s, double rmin) {
+  const double density = s.sift ? kSiftedDensity : kMpsDensity;
+  // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
+  // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
+  sizing::GrayImage toned;
+  // Matching needs dots of one size for one spacing; relative dots grow with the spacing, so
+  // their coverage is the same in every tone and only size_by_tone can carry it.
+  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
+    toned = gray;
+    // A pow per pixel: side by side (each value on its own, so the same for any thread count).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, toned.values.size(), 1 << 14),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          toned.values[i] = float(sizing::linear_to_srgb(toned.values[i]));
+                        }
+                      });
+    toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
+  }
+  const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
+  return sizing::stippling_sizing_field(field_gray, rmin, s.contrast);
+}
+
+GridSizing photo_sizing_field(const std::filesystem::path& photo, const RenderSettings& s) {
+  validate(s);
+  const sizing::GrayImage gray = load_photo(photo, s);
+  const renderer::Page page = make_page(s, gray.width, gray.height);
+  return photo_sizing_field(gray, s, rmin_pixels(s, gray.width, gray.height, page));
+}
+
+}  // namespace stipple::pipeline
