@@ -3,8 +3,11 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "stipple/pipeline/photo_sizing.hpp"
+#include "stipple/pipeline/render_settings.hpp"
+#include "stipple/pipeline/style_settings.hpp"
 #include "stipple/sizing/gray_image.hpp"
-#include "stipple/sizing/stippling_sizing.hpp"
+#include "stipple/styles/load.hpp"
 
 namespace stipple::app {
 
@@ -26,10 +29,14 @@ void require_positive(const std::string& option, double v, bool allow_zero) {
 std::unique_ptr<SizingField> load_sizing_field(const SizingArgs& args) {
   require_positive("--rmin", args.rmin);
   require_positive("--contrast", args.contrast, true);
+  // The field `stipple render PHOTO --rmin R --contrast A` samples: the default style's
+  // settings (tone matching included), then the flags' rmin and contrast.
+  pipeline::RenderSettings settings =
+      pipeline::settings_from_style(styles::load_style(styles::default_style_name));
+  settings.rmin = args.rmin;
+  settings.contrast = args.contrast;
   try {
-    const sizing::GrayImage gray = sizing::load_gray_image(args.image);
-    return std::make_unique<GridSizing>(
-        sizing::stippling_sizing_field(gray, args.rmin, args.contrast));
+    return std::make_unique<GridSizing>(pipeline::photo_sizing_field(args.image, settings));
   } catch (const sizing::ImageError& e) {
     throw CommandError(exit_input, e.what());
   }

@@ -113,6 +113,25 @@ TEST(SampleCli, SizingFormOnCamera) {
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
+// `sample --sizing` samples the field `render` samples: with --sift and the same seed, rmin and
+// contrast, its points are the render's points file, byte for byte.
+TEST(SampleCli, SizingFieldIsTheFieldRenderSamples) {
+  TempDir dir;
+  const std::string photo = "'" + test::shared_image("coins.png").string() + "'";
+  for (const std::string flags : {" --seed 4", " --seed 2 --rmin 3 --contrast 5"}) {
+    const auto rendered = dir / "render.csv", sampled = dir / "sample.csv";
+    const auto r = run_stipple("render " + photo + " -o " + (dir / "render.svg").string() +
+                               " --points " + rendered.string() + " -q" + flags);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto s =
+        run_stipple("sample --sizing " + photo + " --sift -q -o " + sampled.string() + flags);
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    const std::string points = test::read_file(rendered);
+    EXPECT_GT(count_lines(points), 1000u) << flags;
+    EXPECT_EQ(points, test::read_file(sampled)) << flags;
+  }
+}
+
 TEST(CheckCli, FindsConflictsAndHoles) {
   TempDir dir;
   test::write_file(dir / "conflict.csv", "x,y,r\n0.5,0.5,1\n0.9,0.5,1\n");
