@@ -30,12 +30,13 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 
+# Dependencies point one way: app -> pipeline -> sizing, renderer, styles -> sampling (sizing
+# and renderer also use imageio). Every module is required: a missing one fails here.
 add_subdirectory(sampling)
-foreach(dir imageio sizing renderer styles)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(imageio)
+add_subdirectory(sizing)
+add_subdirectory(renderer)
+add_subdirectory(styles)
 add_subdirectory(pipeline)
 add_subdirectory(app)
 

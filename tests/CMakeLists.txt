@@ -29,9 +29,7 @@ function(stipple_add_gtest source)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-file(GLOB test_folders CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(folder ${test_folders})
-  if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/CMakeLists.txt)
-    add_subdirectory(${folder})
-  endif()
+# One folder per module; every one is required (a missing folder fails the configure).
+foreach(folder sampling imageio sizing renderer styles pipeline render app gallery)
+  add_subdirectory(${folder})
 endforeach()

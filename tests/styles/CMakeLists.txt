@@ -12,7 +12,8 @@ endforeach()
 #   cmake -DCMAKE_CXX_COMPILER=clang++ ...; ./styles_loader_fuzzer -dict=<src>/tests/styles/toml.dict
 #   CORPUS <src>/styles/presets <src>/tests/styles/regressions
 # Crashes it finds belong in regressions/ (see regressions_test.cpp).
-if(TARGET stipple_styles_fuzzing)
+# (styles/CMakeLists.txt defines stipple_styles_fuzzing under the same condition.)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(styles_loader_fuzzer loader_fuzzer.cpp)
   target_compile_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(styles_loader_fuzzer PRIVATE -fsanitize=fuzzer)

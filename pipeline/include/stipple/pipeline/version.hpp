@@ -6,7 +6,7 @@
 
 namespace stipple::pipeline {
 
-/// "MAJOR.MINOR.PATCH", e.g. "0.1.0".
+/// "MAJOR.MINOR.PATCH", as project(VERSION) gives it.
 std::string_view version();
 
 }  // namespace stipple::pipeline
