@@ -17,6 +17,7 @@
 #include "stipple/sampling/sift.hpp"
 #include "stipple/sizing/edges.hpp"
 #include "stipple/sizing/gray_image.hpp"
+#include "stipple/sizing/ink_dots.hpp"
 #include "stipple/sizing/stippling_sizing.hpp"
 
 namespace stipple::app {
@@ -149,7 +150,9 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
   progress.stage("loading");
   sizing::GrayImage gray;
   try {
-    gray = sizing::load_gray_image(input, s.tone);
+    sizing::ToneOptions tone = s.tone;
+    tone.encoded_luma = s.ink_per_cell;
+    gray = sizing::load_gray_image(input, tone);
   } catch (const sizing::ImageError& e) {
     throw CommandError(exit_input, e.what());
   } catch (const InvalidArgument& e) {
@@ -177,28 +180,39 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
     if (s.edge_min_length_scale)
       edge_options.min_length =
           std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
+    if (s.edges_dark_side) edge_options.dark_side_offset = 0.5 * s.stroke_scale * rmin;
     edges = std::async(std::launch::async,
                        [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
   }
   const double density = s.sift ? kSiftedDensity : kMpsDensity;
-  // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
+  // The gray a viewer sees: the sRGB encoding of the linear gray, a pow per pixel, side by
+  // side (each value on its own, so the same for any thread count).
+  sizing::GrayImage encoded = gray;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, encoded.values.size(), 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        encoded.values[i] = float(sizing::linear_to_srgb(encoded.values[i]));
+                    });
+  // Ink per cell: the field only spaces the samples (by the encoded gray, so that the density
+  // follows what the eye sees) and the dots take the tone from the photo itself.
+  // Otherwise the coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
-  sizing::GrayImage toned;
   // Matching needs dots of one size for one spacing; relative dots grow with the spacing, so
   // their coverage is the same in every tone and only size_by_tone can carry it.
-  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
-    toned = gray;
-    // A pow per pixel: side by side (each value on its own, so the same for any thread count).
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, toned.values.size(), 1 << 14),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          toned.values[i] = float(sizing::linear_to_srgb(toned.values[i]));
-                        }
-                      });
-    toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
+  sizing::GrayImage toned;
+  if (s.ink_per_cell) {
+    toned = encoded;
+  } else if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
+    toned = sizing::coverage_matched(encoded, s.contrast, density, s.dot_scale);
   }
   const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
-  const GridSizing field = sizing::stippling_sizing_field(field_gray, rmin, s.contrast);
+  GridSizing field = [&] {
+    try {
+      return sizing::stippling_sizing_field(field_gray, rmin, s.contrast, s.max_slope);
+    } catch (const InvalidArgument& e) {
+      throw CommandError(exit_usage, e.what());
+    }
+  }();
   result.times.field = clock.lap();
 
   const double estimate = estimate_sample_count(field);
@@ -244,16 +258,32 @@ RenderResult render_photo(const std::filesystem::path& input, const RenderSettin
   drawing.inks = {renderer::Ink{"dots", s.ink}};
   drawing.metadata = s.metadata;
   drawing.dots.reserve(result.samples.size());
-  for (const Sample& p : result.samples) {
-    double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
-    if (s.size_by_tone > 0) {
-      // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
-      const int x = std::clamp(int(p.x), 0, gray.width - 1);
-      const int y = std::clamp(int(p.y), 0, gray.height - 1);
-      radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+  if (s.ink_per_cell) {
+    progress.stage("inking");
+    sizing::DarknessMap darkness{gray.width, gray.height,
+                                 std::vector<float>(encoded.values.size())};
+    for (std::size_t i = 0; i < darkness.values.size(); ++i)
+      darkness.values[i] = std::clamp(1.0f - encoded.values[i], 0.0f, 1.0f);
+    sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
+    for (const sizing::InkDot& d : sizing::ink_dots(result.samples, darkness)) {
+      // ink_dots gives a disk's radius; a square of the same area has half-side r sqrt(pi) / 2.
+      const double radius = s.shape == renderer::DotShape::square
+                                ? d.radius * std::sqrt(std::numbers::pi) / 2
+                                : d.radius;
+      drawing.dots.push_back({d.x, d.y, radius});
     }
-    // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
-    if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
+  } else {
+    for (const Sample& p : result.samples) {
+      double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
+      if (s.size_by_tone > 0) {
+        // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
+        const int x = std::clamp(int(p.x), 0, gray.width - 1);
+        const int y = std::clamp(int(p.y), 0, gray.height - 1);
+        radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+      }
+      // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
+      if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
+    }
   }
   if (s.optimize_travel) renderer::order_for_plotting(drawing);
   result.svg.mode = s.svg_mode;

@@ -42,6 +42,14 @@ struct RenderSettings {
   // --- gray values and sizing field (paper section 6.1)
   sizing::ToneOptions tone;
   double contrast = 9;  // A in r = rmin (1 + A g^2); the paper's value
+  /// L >= 0: the field is limited to r(x) <= r(y) + L |x - y| (sizing::limit_slope); 0 = off.
+  double max_slope = 0;
+  /// Each dot prints the photo's ink over its sample's power cell (sizing::ink_dots), at the
+  /// cell's darkness-weighted centroid; dot_scale and size_by_tone are then unused, and the
+  /// gray is the Rec. 601 luma of the encoded values (what `stipple tone` measures).
+  bool ink_per_cell = false;
+  /// Strokes lie half their width to the dark side of the edge (EdgeOptions::dark_side_offset).
+  bool edges_dark_side = false;
   /// rmin in input pixels; 0 derives it from `spacing`.
   double rmin = 0;
   /// With rmin == 0: rmin = spacing in spacing_unit. The default is the paper's rmin, one

@@ -57,6 +57,8 @@ RenderSettings settings_from_style(const styles::Style& style, RenderSettings s)
   const renderer::Color paper = to_renderer(style.paper.color);
   s.tone.paper = {paper.r, paper.g, paper.b};
   s.contrast = style.tone.contrast;
+  s.max_slope = style.tone.max_slope;
+  s.ink_per_cell = style.dots.ink == styles::DotInk::cell;
 
   s.spacing = spacing;
   // The loader refuses `in` for the spacing; px counts sampling cells (see the header).
@@ -77,6 +79,10 @@ RenderSettings settings_from_style(const styles::Style& style, RenderSettings s)
   s.stroke_scale = style.edges.width / spacing;
   s.edge_ink = to_renderer(style.edges.color);
   s.edge_min_length_scale = style.edges.min_length / spacing;
+  s.edge_options.smoothing = style.edges.smoothing;
+  // Smoothed strokes are sub-pixel: a coarser simplification would bring the corners back.
+  if (style.edges.smoothing > 0) s.edge_options.simplify = 0.2;
+  s.edges_dark_side = style.edges.dark_side;
 
   s.paper = paper;
   s.transparent_paper = style.paper.color.a == 0;

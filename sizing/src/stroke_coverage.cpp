@@ -11,7 +11,10 @@ std::vector<float> stroke_coverage(const std::vector<Polyline>& strokes, double 
                                    int map_width, int map_height) {
   if (map_width <= 0 || map_height <= 0) throw InvalidArgument("strokes: empty map");
   if (!(std::isfinite(width) && width > 0)) throw InvalidArgument("strokes: width must be > 0");
-  constexpr int kSub = 4;
+  // Up to 8 x 8 sub-pixels, fewer for large photos (whose strokes are wider in their pixels):
+  // the mask stays within 16 M bytes.
+  const int kSub = std::clamp(
+      int(std::sqrt(16e6 / (double(map_width) * double(map_height)))), 1, 8);
   constexpr int kShift = 4;  // cv::polylines' fixed-point bits: 1/16 sub-pixel
   cv::Mat mask = cv::Mat::zeros(map_height * kSub, map_width * kSub, CV_8U);
   const int thickness = std::max(1, int(std::lround(width * kSub)));

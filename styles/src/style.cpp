@@ -87,6 +87,10 @@ std::string_view to_string(RadiusMode mode) {
   return mode == RadiusMode::absolute ? "absolute" : "relative";
 }
 
+std::string_view to_string(DotInk ink) {
+  return ink == DotInk::cell ? "cell" : "radius";
+}
+
 std::string_view to_string(DotShape shape) {
   return shape == DotShape::circle ? "circle" : "square";
 }

@@ -24,7 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 std::vector<Sample> read_points(const fs::path& path) {
   std::ifstream in(path);
@@ -58,9 +60,11 @@ std::vector<float> darkness(const fs::path& path, int w, int h, double blur_pixe
     const float weights[] = {0.2126f, 0.7152f, 0.0722f, 0.0f};
     gray = OIIO::ImageBufAlgo::channel_sum(in, weights);
   }
-  OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(gray, "box", 0, OIIO::ROI(0, w, 0, h, 0, 1, 0, 1));
+  OIIO::ImageBuf small =
+      OIIO::ImageBufAlgo::resize(gray, "box", 0, OIIO::ROI(0, w, 0, h, 0, 1, 0, 1));
   if (blur_pixels > 0) {
-    OIIO::ImageBuf k = OIIO::ImageBufAlgo::make_kernel("gaussian", blur_pixels * 4, blur_pixels * 4);
+    OIIO::ImageBuf k =
+        OIIO::ImageBufAlgo::make_kernel("gaussian", blur_pixels * 4, blur_pixels * 4);
     small = OIIO::ImageBufAlgo::convolve(small, k);
   }
   std::vector<float> v(std::size_t(w) * h);
@@ -81,7 +85,9 @@ double mean(const std::vector<float>& a) {
   return s / double(a.size());
 }
 
-bool have(const char* program) { return ::access(program, X_OK) == 0; }
+bool have(const char* program) {
+  return ::access(program, X_OK) == 0;
+}
 
 class Render : public ::testing::Test {
  protected:
@@ -105,9 +111,8 @@ TEST_F(Render, SvgPdfAndPngAgreeAndCountTheSameDots) {
             std::string::npos);
   EXPECT_NE(svg.find("inkscape:label=\"dots\""), std::string::npos);
   EXPECT_NE(svg.find("inkscape:label=\"edges\""), std::string::npos);
-  const auto pdf_count =
-      run_command("/usr/bin/python3 '" STIPPLE_SOURCE_DIR "/tests/render/pdf_dots.py' " +
-                  q(dir / "a.pdf"));
+  const auto pdf_count = run_command(
+      "/usr/bin/python3 '" STIPPLE_SOURCE_DIR "/tests/render/pdf_dots.py' " + q(dir / "a.pdf"));
   ASSERT_EQ(pdf_count.exit_code, 0) << pdf_count.output;
   EXPECT_EQ(std::stoul(pdf_count.output), points.size());
 
@@ -133,25 +138,36 @@ TEST_F(Render, SvgPdfAndPngAgreeAndCountTheSameDots) {
     const auto c = run_command(
         "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
         "--no-first-run --disable-background-networking --disable-component-update "
-        "--disable-sync --hide-scrollbars --user-data-dir=" + q(dir / "chrome") +
-        " --window-size=378,378 --screenshot=" + q(dir / "svg.png") + " " +
+        "--disable-sync --hide-scrollbars --user-data-dir=" +
+        q(dir / "chrome") + " --window-size=378,378 --screenshot=" + q(dir / "svg.png") + " " +
         q("file://" + (dir / "page.html").string()));
     ASSERT_TRUE(fs::exists(dir / "svg.png")) << c.output;
     EXPECT_LT(mean_abs_difference(png_dark, darkness(dir / "svg.png", 100, 100, 1.0)), 0.04);
   }
 }
 
-TEST_F(Render, DotsAreConflictFreeAndCoverThePhoto) {
-  const auto r = run_stipple("render " + q(shared_image("coins.png")) + " -o " +
-                             q(dir / "c.svg") + " --points " + q(dir / "c.csv"));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto points = read_points(dir / "c.csv");
-  ASSERT_GT(points.size(), 1000u);
-  EXPECT_TRUE(find_conflicts(points).empty());
-  const auto coverage = uncovered_power_vertices(points, Domain{384, 303});
-  EXPECT_TRUE(coverage.covered()) << coverage.uncovered << " uncovered vertices";
-  for (const auto& p : points) {
-    ASSERT_TRUE(p.x >= 0 && p.x <= 384 && p.y >= 0 && p.y <= 303);
+// Every bundled photo, default style (slope-limited field, ink per cell): the samples the
+// points file keeps are conflict-free and maximal by the exact check, inside the photo.
+TEST_F(Render, DotsAreConflictFreeAndCoverEveryBundledPhoto) {
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(STIPPLE_SOURCE_DIR) / "gallery/photos")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".png" && ext != ".jpg") continue;
+    const auto r = run_stipple("render " + q(entry.path()) + " -q -o " + q(dir / "c.svg") +
+                               " --points " + q(dir / "c.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    OIIO::ImageBuf photo(entry.path().string());
+    ASSERT_TRUE(photo.init_spec(photo.name(), 0, 0));
+    const double w = photo.spec().width, h = photo.spec().height;
+    const auto points = read_points(dir / "c.csv");
+    ASSERT_GT(points.size(), 1000u) << entry.path();
+    EXPECT_TRUE(find_conflicts(points).empty()) << entry.path();
+    const auto coverage = uncovered_power_vertices(points, Domain{w, h});
+    EXPECT_TRUE(coverage.covered())
+        << entry.path() << ": " << coverage.uncovered << " uncovered vertices";
+    for (const auto& p : points) {
+      ASSERT_TRUE(p.x >= 0 && p.x <= w && p.y >= 0 && p.y <= h) << entry.path();
+    }
   }
 }
 
@@ -223,9 +239,9 @@ TEST_F(Render, SixteenBitAndGrayInputsGiveTheSameTone) {
   // Sifted or not, the tone matching assumes the density of each (0.51 or 0.70 r^-2).
   for (const std::string sift : {"--no-sift", ""}) {
     for (const char* name : {"g8.png", "c16.tif"}) {
-      const auto r = run_stipple("render " + q(dir / name) + " -o " +
-                                 q(dir / (std::string(name) + ".png")) + " --no-edges --dpi 100 " +
-                                 sift);
+      const auto r =
+          run_stipple("render " + q(dir / name) + " -o " + q(dir / (std::string(name) + ".png")) +
+                      " --no-edges --dpi 100 " + sift);
       ASSERT_EQ(r.exit_code, 0) << r.output;
     }
     const auto a = darkness(dir / "g8.png.png", 2, 1, 0);
@@ -240,8 +256,8 @@ TEST_F(Render, SixteenBitAndGrayInputsGiveTheSameTone) {
 TEST_F(Render, SameInputsGiveByteIdenticalOutputsWhateverTheThreadCount) {
   // Run 1 on one thread, run 2 on all cores, run 4 on three threads (more than this
   // machine's two cores): the sampler's parallel rounds and the writers must agree.
-  for (const auto& [run, threads] : {std::pair{"1", " --threads 1"}, std::pair{"2", ""},
-                                      std::pair{"4", " --threads 3"}}) {
+  for (const auto& [run, threads] :
+       {std::pair{"1", " --threads 1"}, std::pair{"2", ""}, std::pair{"4", " --threads 3"}}) {
     const std::string s = run;
     const auto r = run_stipple("render " + q(shared_image("coffee.png")) + " -o " +
                                q(dir / (s + ".png")) + " -o " + q(dir / (s + ".svg")) + " -o " +
@@ -254,8 +270,8 @@ TEST_F(Render, SameInputsGiveByteIdenticalOutputsWhateverTheThreadCount) {
           << other << ext;
     }
   }
-  const auto r = run_stipple("render " + q(shared_image("coffee.png")) + " -o " +
-                             q(dir / "3.svg") + " --seed 8 --dpi 100 -q");
+  const auto r = run_stipple("render " + q(shared_image("coffee.png")) + " -o " + q(dir / "3.svg") +
+                             " --seed 8 --dpi 100 -q");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(read_file(dir / "1.svg"), read_file(dir / "3.svg"));
 }
@@ -298,9 +314,9 @@ TEST_F(Render, BadInputFailsWithOneLineAndLeavesNoFile) {
   expect_failure("render " + q(in / "ok.png") + out + " --dpi 0", 2, "--dpi", d);
   expect_failure("render " + q(in / "ok.png") + out + " --dpi -300", 2, "--dpi", d);
   expect_failure("render " + q(in / "ok.png") + out + " --dpi 1e7", 2, "--dpi", d);
-  expect_failure("render " + q(in / "ok.png") + " -o " + q(dir / "out.png") +
-                     " --size 5000x5000mm --dpi 1000",
-                 2, "too large", d);
+  expect_failure(
+      "render " + q(in / "ok.png") + " -o " + q(dir / "out.png") + " --size 5000x5000mm --dpi 1000",
+      2, "too large", d);
   expect_failure("render " + q(in / "ok.png") + " -o " + q(dir / "nowhere" / "out.png"), 4,
                  "does not exist", d);
   if (::geteuid() != 0) {  // root writes anywhere

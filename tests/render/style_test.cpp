@@ -20,7 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 struct Rgb {
   double r = 0, g = 0, b = 0;
@@ -70,9 +72,9 @@ class RenderStyle : public ::testing::Test {
 
   // Renders with `options`, writing <name>.png, .svg and .csv; returns the output.
   std::string render(const std::string& name, const std::string& options) {
-    const auto r = run_stipple("render " + q(photo()) + " -o " + q(dir / (name + ".png")) +
-                               " -o " + q(dir / (name + ".svg")) + " --points " +
-                               q(dir / (name + ".csv")) + " --dpi 60 " + options);
+    const auto r = run_stipple("render " + q(photo()) + " -o " + q(dir / (name + ".png")) + " -o " +
+                               q(dir / (name + ".svg")) + " --points " + q(dir / (name + ".csv")) +
+                               " --dpi 60 " + options);
     EXPECT_EQ(r.exit_code, 0) << options << "\n" << r.output;
     return r.output;
   }
@@ -150,11 +152,13 @@ TEST_F(RenderStyle, OverridesWinOverThePresetAndFlagsOverOverrides) {
               mean_color(dir / "scale.png", 0.6, 0.95).luminance(), 0.01);
 }
 
-TEST_F(RenderStyle, TheDefaultStyleIsPaper) {
+TEST_F(RenderStyle, TheDefaultStyleIsPhoto) {
   render("default", "");
+  render("photo", "--style photo");
+  EXPECT_EQ(points("default"), points("photo"));
+  EXPECT_EQ(read_file(dir / "default.png"), read_file(dir / "photo.png"));
   render("paper", "--style paper");
-  EXPECT_EQ(points("default"), points("paper"));
-  EXPECT_EQ(read_file(dir / "default.png"), read_file(dir / "paper.png"));
+  EXPECT_NE(read_file(dir / "default.png"), read_file(dir / "paper.png"));
 }
 
 TEST_F(RenderStyle, InheritanceChangesOnlyTheKeysTheChildSets) {

@@ -56,7 +56,7 @@ double overlap_corrected_area(double coverage);
 namespace stipple::sizing {
 
 /// The share of each pixel that strokes of `width` px along `strokes` (round joins and caps)
-/// cover, in [0, 1], row-major over the map's pixels (drawn at 4 x 4 sub-pixels).
+/// cover, in [0, 1], row-major over the map's pixels (drawn at up to 8 x 8 sub-pixels).
 std::vector<float> stroke_coverage(const std::vector<Polyline>& strokes, double width,
                                    int map_width, int map_height);
 

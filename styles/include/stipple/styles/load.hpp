@@ -27,7 +27,7 @@
 namespace stipple::styles {
 
 /// The style used when the user names none.
-inline constexpr std::string_view default_style_name = "paper";
+inline constexpr std::string_view default_style_name = "photo";
 
 /// A preset compiled into the library (from styles/presets/*.toml).
 struct BundledPreset {

@@ -29,6 +29,9 @@ std::optional<Color> parse_color(std::string_view text);
 std::string format_color(const Color& color);
 
 enum class Unit { px, mm, in };
+/// How a dot's size is chosen: `radius` from dots.radius (and size_by_tone); `cell` from the
+/// photo's ink over the power cell of its sample, at the cell's darkness-weighted centroid.
+enum class DotInk { radius, cell };
 enum class RadiusMode {
   absolute,  // dots.radius is a length in density.unit
   relative,  // dots.radius is a fraction of the local spacing r(x) of the sizing field
@@ -41,6 +44,7 @@ enum class SvgMode {
 
 std::string_view to_string(Unit unit);
 std::string_view to_string(RadiusMode mode);
+std::string_view to_string(DotInk ink);
 std::string_view to_string(DotShape shape);
 std::string_view to_string(SvgMode mode);
 
