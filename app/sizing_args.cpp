@@ -14,8 +14,10 @@ namespace stipple::app {
 void add_sizing_options(CLI::App& command, SizingArgs& args) {
   command.add_option("--sizing", args.image,
                      "Sample the stippling field of this image (domain = image in pixels)");
-  command.add_option("--rmin", args.rmin, "Smallest disk radius in pixels (default sqrt 2)");
-  command.add_option("--contrast", args.contrast, "A in r = rmin (1 + A g^2) (default 9)");
+  command.add_option("--rmin", args.rmin,
+                     "Smallest disk radius in pixels (default: the default style's spacing)");
+  command.add_option("--contrast", args.contrast,
+                     "A in r = rmin (1 + A g^2) (default: the default style's tone.contrast)");
 }
 
 void require_positive(const std::string& option, double v, bool allow_zero) {
@@ -27,14 +29,14 @@ void require_positive(const std::string& option, double v, bool allow_zero) {
 }
 
 std::unique_ptr<SizingField> load_sizing_field(const SizingArgs& args) {
-  require_positive("--rmin", args.rmin);
-  require_positive("--contrast", args.contrast, true);
+  if (args.rmin) require_positive("--rmin", *args.rmin);
+  if (args.contrast) require_positive("--contrast", *args.contrast, true);
   // The field `stipple render PHOTO --rmin R --contrast A` samples: the default style's
   // settings (tone matching included), then the flags' rmin and contrast.
   pipeline::RenderSettings settings =
       pipeline::settings_from_style(styles::load_style(styles::default_style_name));
-  settings.rmin = args.rmin;
-  settings.contrast = args.contrast;
+  if (args.rmin) settings.rmin = *args.rmin;
+  if (args.contrast) settings.contrast = *args.contrast;
   try {
     return std::make_unique<GridSizing>(pipeline::photo_sizing_field(args.image, settings));
   } catch (const sizing::ImageError& e) {

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "stipple/sampling/sizing_field.hpp"
@@ -13,9 +14,9 @@
 namespace stipple::app {
 
 struct SizingArgs {
-  std::string image;                  // empty: no --sizing given
-  double rmin = std::sqrt(2.0);       // pixels: one pixel's diagonal
-  double contrast = 9;                // A
+  std::string image;               // empty: no --sizing given
+  std::optional<double> rmin;      // pixels; unset: the default style's spacing
+  std::optional<double> contrast;  // A; unset: the default style's tone.contrast
 };
 
 void add_sizing_options(CLI::App& command, SizingArgs& args);

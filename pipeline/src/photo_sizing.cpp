@@ -19,7 +19,21 @@ constexpr double kMpsDensity = 0.70;
 }  // namespace
 
 sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& s) {
-  return sizing::load_gray_image(photo, s.tone);
+  sizing::ToneOptions tone = s.tone;
+  // Ink per cell matches the gray `stipple tone` measures.
+  tone.encoded_luma = s.ink_per_cell;
+  return sizing::load_gray_image(photo, tone);
+}
+
+sizing::GrayImage encoded_gray(const sizing::GrayImage& gray) {
+  sizing::GrayImage encoded = gray;
+  // A pow per pixel: side by side (each value on its own, so the same for any thread count).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, encoded.values.size(), 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        encoded.values[i] = float(sizing::linear_to_srgb(encoded.values[i]));
+                    });
+  return encoded;
 }
 
 double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
@@ -32,25 +46,20 @@ double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
 }
 
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& s, double rmin) {
+  // Ink per cell: the field only spaces the samples, by the gray the eye sees (encoded), and
+  // the dots take the tone from the photo itself.
+  if (s.ink_per_cell)
+    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, s.contrast, s.max_slope);
   const double density = s.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
   sizing::GrayImage toned;
   // Matching needs dots of one size for one spacing; relative dots grow with the spacing, so
   // their coverage is the same in every tone and only size_by_tone can carry it.
-  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative) {
-    toned = gray;
-    // A pow per pixel: side by side (each value on its own, so the same for any thread count).
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, toned.values.size(), 1 << 14),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          toned.values[i] = float(sizing::linear_to_srgb(toned.values[i]));
-                        }
-                      });
-    toned = sizing::coverage_matched(toned, s.contrast, density, s.dot_scale);
-  }
+  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative)
+    toned = sizing::coverage_matched(encoded_gray(gray), s.contrast, density, s.dot_scale);
   const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
-  return sizing::stippling_sizing_field(field_gray, rmin, s.contrast);
+  return sizing::stippling_sizing_field(field_gray, rmin, s.contrast, s.max_slope);
 }
 
 GridSizing photo_sizing_field(const std::filesystem::path& photo, const RenderSettings& s) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <numbers>
 #include <string_view>
 
 #include "stipple/pipeline/errors.hpp"
@@ -13,6 +14,7 @@
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 #include "stipple/sampling/sift.hpp"
 #include "stipple/sizing/edges.hpp"
+#include "stipple/sizing/ink_dots.hpp"
 
 namespace stipple::pipeline {
 
@@ -75,6 +77,8 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
     if (s.edge_min_length_scale)
       edge_options.min_length =
           std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
+    // Half the stroke's width: the stroke then lies on the dark side of the edge.
+    if (s.edges_dark_side) edge_options.dark_side_offset = 0.5 * s.stroke_scale * rmin;
     edges = std::async(std::launch::async,
                        [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
   }
@@ -113,16 +117,34 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
   drawing.inks = {renderer::Ink{"dots", s.ink}};
   drawing.metadata = s.metadata;
   drawing.dots.reserve(result.samples.size());
-  for (const Sample& p : result.samples) {
-    double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
-    if (s.size_by_tone > 0) {
-      // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
-      const int x = std::clamp(int(p.x), 0, gray.width - 1);
-      const int y = std::clamp(int(p.y), 0, gray.height - 1);
-      radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+  if (s.ink_per_cell) {
+    progress.stage("inking");
+    // The darkness the dots print: the photo's, less what the strokes already print.
+    const sizing::GrayImage encoded = encoded_gray(gray);
+    sizing::DarknessMap darkness{gray.width, gray.height,
+                                 std::vector<float>(encoded.values.size())};
+    for (std::size_t i = 0; i < darkness.values.size(); ++i)
+      darkness.values[i] = std::clamp(1.0f - encoded.values[i], 0.0f, 1.0f);
+    sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
+    for (const sizing::InkDot& d : sizing::ink_dots(result.samples, darkness)) {
+      // ink_dots gives a disk's radius; a square of the same area has half-side r sqrt(pi) / 2.
+      const double radius = s.shape == renderer::DotShape::square
+                                ? d.radius * std::sqrt(std::numbers::pi) / 2
+                                : d.radius;
+      drawing.dots.push_back({d.x, d.y, radius});
     }
-    // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
-    if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
+  } else {
+    for (const Sample& p : result.samples) {
+      double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
+      if (s.size_by_tone > 0) {
+        // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
+        const int x = std::clamp(int(p.x), 0, gray.width - 1);
+        const int y = std::clamp(int(p.y), 0, gray.height - 1);
+        radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+      }
+      // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
+      if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
+    }
   }
   if (s.optimize_travel) renderer::order_for_plotting(drawing);
   result.svg.mode = s.svg_mode;

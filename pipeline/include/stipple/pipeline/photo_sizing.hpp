@@ -22,7 +22,12 @@ sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSet
 double rmin_pixels(const RenderSettings& settings, int image_width, int image_height,
                    const renderer::Page& page);
 
-/// The field r = rmin (1 + contrast g'^2) over `gray` (domain: gray's pixels). g' is gray
+/// The gray a viewer sees: each value sRGB-encoded (deterministic for any thread count).
+sizing::GrayImage encoded_gray(const sizing::GrayImage& gray);
+
+/// The field r = rmin (1 + contrast g'^2) over `gray` (domain: gray's pixels), limited to
+/// settings.max_slope (sizing::limit_slope). With ink_per_cell g' is the encoded gray (the
+/// dots take their ink from the photo, the field only spaces them); else g' is gray
 /// itself, or with match_tone (and contrast > 0 and absolute dot radii) the gray corrected so
 /// that the dots' ink coverage follows 1 - (sRGB-encoded gray) at the density of a sifted
 /// (settings.sift) or maximal sample (sizing::coverage_matched). Deterministic for any thread
