@@ -9,8 +9,7 @@ foreach(source ${benches})
                                               stipple_warnings)
   target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(bench_${name} PRIVATE
-    STIPPLE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" STIPPLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    STIPPLE_BINARY="$<TARGET_FILE:stipple>")
+    STIPPLE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" STIPPLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
 # The render figures are those of the command: the same heap policy as `stipple` (app/main.cpp).
 target_sources(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/app/memory_policy.cpp)

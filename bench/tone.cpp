@@ -3,25 +3,32 @@
 // side 200 mm), against the targets: MAE <= 0.040, |bias| <= 0.015 and MAE near edges
 // <= 1.25 x MAE elsewhere (no halos).
 //
-// The renders run the real binary (STIPPLE_BINARY) for now; this switches to the render
-// pipeline library's call once that library exists, with the same photos, preset and page.
+// Renders as `stipple render PHOTO -o X.png --dpi 300` does, in this process: the default
+// preset -> pipeline::settings_from_style -> pipeline::render_photo -> renderer::write_outputs.
+// The seconds per render are those of the work (style, render, PNG), without a process start.
 //
 // bench_tone [--keep FOLDER]: FOLDER keeps the renders (default: a temporary folder, removed).
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <tbb/global_control.h>
+
 #include "stipple/metrics/tone_metric.hpp"
+#include "stipple/pipeline/render_photo.hpp"
+#include "stipple/pipeline/style_settings.hpp"
+#include "stipple/renderer/outputs.hpp"
+#include "stipple/styles/load.hpp"
 
 namespace fs = std::filesystem;
+using namespace stipple;
 
 namespace {
 
@@ -29,36 +36,18 @@ constexpr double kMaxMae = 0.040;
 constexpr double kMaxBias = 0.015;
 constexpr double kMaxNearToElsewhere = 1.25;
 
-// Appended rather than "'" + string, on which GCC 12 warns falsely (-Wrestrict).
-std::string q(const fs::path& path) {
-  std::string quoted(1, '\'');
-  quoted += path.string();
-  quoted += '\'';
-  return quoted;
-}
-
-/// Runs the stipple binary; exits the benchmark with its output if it fails.
-void run_stipple(const std::string& args) {
-  const std::string command = std::string("'") + STIPPLE_BINARY + "' " + args + " 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  std::string text;
-  char buffer[4096];
-  std::size_t n;
-  while (pipe && (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-  const int status = pipe ? ::pclose(pipe) : -1;
-  if (status != 0) {
-    std::fprintf(stderr, "failed: %s\n%s", command.c_str(), text.c_str());
-    std::exit(1);
-  }
-}
-
-/// Rows of a points file after its header: the dots drawn.
-std::size_t count_dots(const fs::path& points) {
-  std::ifstream in(points);
-  std::string line;
-  std::size_t rows = 0;
-  while (std::getline(in, line)) rows += !line.empty();
-  return rows > 0 ? rows - 1 : 0;
+/// Renders `photo` with the default preset at 300 dpi on its default page to the PNG
+/// `render`; returns the number of dots drawn.
+std::size_t render_png(const fs::path& photo, const fs::path& render) {
+  styles::Style style = styles::load_style(styles::default_style_name);
+  styles::apply_overrides(style, {"page.dpi=300"});  // --dpi 300
+  const pipeline::RenderSettings settings = pipeline::settings_from_style(style);
+  const pipeline::RenderResult result = pipeline::render_photo(photo, settings, {});
+  renderer::write_outputs(
+      result.drawing, result.page, result.svg, std::vector<fs::path>{render},
+      std::max<std::size_t>(
+          1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  return result.drawing.dots.size();
 }
 
 bool is_photo(const fs::path& path) {
@@ -104,32 +93,37 @@ int main(int argc, char** argv) {
       kMaxMae, kMaxBias, kMaxNearToElsewhere);
   std::printf("%-20s %11s %7s %7s %8s %7s %7s %6s  %-4s %-4s %-4s %6s\n", "photo", "render px",
               "dots", "MAE", "bias", "near", "else", "ratio", "MAE", "bias", "halo", "s");
-  int passed = 0;
+  int passed = 0, mae_passed = 0, bias_passed = 0, halo_passed = 0;
   for (const fs::path& photo : inputs) {
     const std::string stem = photo.stem().string();
     const fs::path render = folder / (stem + ".png");
-    const fs::path points = folder / (stem + ".csv");
     const auto start = std::chrono::steady_clock::now();
-    run_stipple("render " + q(photo) + " -o " + q(render) + " --points " + q(points) +
-                " --dpi 300 -q");
+    const std::size_t dots = render_png(photo, render);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const stipple::metrics::DarknessMap drawn = stipple::metrics::load_darkness(render);
-    const stipple::metrics::ToneFigures f =
-        stipple::metrics::tone_metric(stipple::metrics::load_darkness(photo), drawn);
+    const metrics::DarknessMap drawn = metrics::load_darkness(render);
+    const metrics::ToneFigures f = metrics::tone_metric(metrics::load_darkness(photo), drawn);
     const double ratio = f.mae_near_edges / f.mae_elsewhere;
     const bool mae_ok = f.mae <= kMaxMae;
     const bool bias_ok = std::abs(f.bias) <= kMaxBias;
     const bool halo_ok = !(ratio > kMaxNearToElsewhere);  // NaN (no edges) has no halo
     passed += mae_ok && bias_ok && halo_ok;
+    mae_passed += mae_ok;
+    bias_passed += bias_ok;
+    halo_passed += halo_ok;
     const std::string size = std::to_string(drawn.width) + "x" + std::to_string(drawn.height);
     std::printf("%-20s %11s %7zu %7.4f %+8.4f %7.4f %7.4f %6.2f  %-4s %-4s %-4s %6.2f\n",
-                photo.filename().string().c_str(), size.c_str(), count_dots(points), f.mae, f.bias,
+                photo.filename().string().c_str(), size.c_str(), dots, f.mae, f.bias,
                 f.mae_near_edges, f.mae_elsewhere, ratio, verdict(mae_ok), verdict(bias_ok),
                 verdict(halo_ok), seconds);
     std::fflush(stdout);
   }
-  std::printf("%d of %zu photos meet all three targets\n", passed, inputs.size());
+  const std::size_t n = inputs.size();
+  std::printf(
+      "%d of %zu photos meet all three targets; MAE <= %.3f: %d of %zu, |bias| <= %.3f: %d of "
+      "%zu, near <= %.2f x elsewhere: %d of %zu\n",
+      passed, n, kMaxMae, mae_passed, n, kMaxBias, bias_passed, n, kMaxNearToElsewhere, halo_passed,
+      n);
   if (keep.empty()) {
     std::error_code ec;
     fs::remove_all(folder, ec);
