@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <system_error>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -27,31 +25,6 @@ constexpr double kSeedPercentile = 0.95;
 constexpr float kNearDistance = 6.0f;
 constexpr std::uint64_t kMaxPixels = 300'000'000;
 constexpr int kMaxSide = 100'000;
-
-// Decoders inside OpenImageIO (libjpeg, libtiff, ...) print their own messages on stderr
-// before OpenImageIO reports the same failure; ours is the one line a user should see, so
-// stderr is silenced while a file is decoded.
-class QuietStderr {
- public:
-  QuietStderr() {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
-  }
-  ~QuietStderr() {
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
 
 float clean(float v) {
   if (std::isnan(v)) return 0.0f;
@@ -132,7 +105,7 @@ DarknessMap load_darkness(const fs::path& path) {
   if (ec) throw ToneError(name, "cannot read: " + ec.message());
   if (size == 0) throw ToneError(name, "empty file");
 
-  const QuietStderr quiet;
+  // imageio keeps the decoders' own messages off stderr: the error below is the one line.
   std::string why;
   auto in = imageio::open_image(path, why);
   if (!in) throw ToneError(name, why);
