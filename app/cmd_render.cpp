@@ -36,9 +36,7 @@ namespace stipple::app {
 namespace {
 
 namespace fs = std::filesystem;
-using pipeline::PageSize;
 using pipeline::RenderSettings;
-using pipeline::SizeUnit;
 
 struct RenderArgs {
   std::string input;
@@ -61,6 +59,12 @@ std::string number(double value) {
   return text;
 }
 
+// A --size: the page.width, page.height and page.unit it assigns.
+struct PageSize {
+  double width = 0, height = 0;
+  styles::Unit unit = styles::Unit::mm;
+};
+
 // Parses "WxH" followed by mm, in or px. Throws CommandError(exit_usage) for anything else,
 // and for sides that are not finite and > 0.
 PageSize parse_page_size(const std::string& text) {
@@ -82,11 +86,11 @@ PageSize parse_page_size(const std::string& text) {
                            text + "'");
   }
   if (rest == "mm") {
-    size.unit = SizeUnit::mm;
+    size.unit = styles::Unit::mm;
   } else if (rest == "in") {
-    size.unit = SizeUnit::in;
+    size.unit = styles::Unit::in;
   } else if (rest == "px") {
-    size.unit = SizeUnit::px;
+    size.unit = styles::Unit::px;
   } else {
     throw CommandError(exit_usage, "--size: unit must be mm, in or px, got '" + text + "'");
   }
@@ -242,10 +246,10 @@ int run_render(RenderArgs& args) {
         result.sampled ? 100.0 * (1.0 - double(result.samples.size()) / result.sampled) : 0.0;
     std::printf("%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n",
                 result.drawing.dots.size(),
-                s.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) + "% from " +
-                          std::to_string(result.sampled))
-                             .c_str()
-                       : "not sifted",
+                s.style.sampling.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) +
+                                         "% from " + std::to_string(result.sampled))
+                                            .c_str()
+                                      : "not sifted",
                 result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
                 style.name.c_str(), total);
     if (args.verbose) {
@@ -293,17 +297,15 @@ const CommandRegistration registration{Command{
              return std::vector<std::string>{"sampling.seed=" + std::to_string(*seed)};
            });
       auto size = std::make_shared<std::string>();
-      flag(
-          sub.add_option("--size", *size,
-                         "Page size WxH with unit mm, in or px (px at --dpi): page.width, "
-                         "page.height, page.unit; auto: the picture's long side 200 mm"),
-          [size](const styles::Style&) {
-            const PageSize p = parse_page_size(*size);
-            const char* unit = p.unit == SizeUnit::mm ? "mm" : p.unit == SizeUnit::in ? "in" : "px";
-            return std::vector<std::string>{"page.width=" + number(p.width),
-                                            "page.height=" + number(p.height),
-                                            std::string("page.unit=") + unit};
-          });
+      flag(sub.add_option("--size", *size,
+                          "Page size WxH with unit mm, in or px (px at --dpi): page.width, "
+                          "page.height, page.unit; auto: the picture's long side 200 mm"),
+           [size](const styles::Style&) {
+             const PageSize p = parse_page_size(*size);
+             return std::vector<std::string>{"page.width=" + number(p.width),
+                                             "page.height=" + number(p.height),
+                                             "page.unit=" + std::string(styles::to_string(p.unit))};
+           });
       auto dpi = std::make_shared<double>();
       flag(sub.add_option("--dpi", *dpi, "Raster resolution, recorded in the file: page.dpi"),
            [dpi](const styles::Style&) {

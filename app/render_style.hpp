@@ -1,7 +1,7 @@
 #pragma once
 // --style and --set: a style preset by name or file, with assignments on top. Style mistakes
-// become exit codes here; the style -> RenderSettings mapping is the pipeline's
-// (stipple/pipeline/style_settings.hpp).
+// become exit codes here; the pipeline reads the Style itself (stipple/pipeline/
+// style_settings.hpp, derived.hpp).
 
 #include <string>
 #include <vector>

@@ -23,8 +23,8 @@ void add_sizing_options(CLI::App& command, SizingArgs& args) {
 void require_positive(const std::string& option, double v, bool allow_zero) {
   if (std::isfinite(v) && (v > 0 || (allow_zero && v == 0))) return;
   char message[160];
-  std::snprintf(message, sizeof message, "%s must be a finite number %s, got %g",
-                option.c_str(), allow_zero ? ">= 0" : "> 0", v);
+  std::snprintf(message, sizeof message, "%s must be a finite number %s, got %g", option.c_str(),
+                allow_zero ? ">= 0" : "> 0", v);
   throw CommandError(exit_usage, message);
 }
 
@@ -36,7 +36,7 @@ std::unique_ptr<SizingField> load_sizing_field(const SizingArgs& args) {
   pipeline::RenderSettings settings =
       pipeline::settings_from_style(styles::load_style(styles::default_style_name));
   if (args.rmin) settings.rmin = *args.rmin;
-  if (args.contrast) settings.contrast = *args.contrast;
+  if (args.contrast) settings.style.tone.contrast = *args.contrast;
   try {
     return std::make_unique<GridSizing>(pipeline::photo_sizing_field(args.image, settings));
   } catch (const sizing::ImageError& e) {

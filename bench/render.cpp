@@ -65,18 +65,18 @@ Render render(const fs::path& photo, const std::vector<fs::path>& outputs,
   const pipeline::StageTimes& t = x.times;
   const double sifted = x.sampled ? 100.0 * (1.0 - double(x.samples.size()) / x.sampled) : 0.0;
   char text[600];
-  std::snprintf(text, sizeof text,
-                "%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n"
-                "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
-                "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
-                x.drawing.dots.size(),
-                settings.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) + "% from " +
-                                 std::to_string(x.sampled))
-                                    .c_str()
-                              : "not sifted",
-                x.drawing.strokes.size(), x.page.width_mm, x.page.height_mm, style.name.c_str(),
-                r.seconds, x.image_width, x.image_height, x.rmin, t.load, t.field, t.sample, t.sift,
-                t.edges, t.write);
+  std::snprintf(
+      text, sizeof text,
+      "%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n"
+      "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
+      "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
+      x.drawing.dots.size(),
+      settings.style.sampling.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) +
+                                      "% from " + std::to_string(x.sampled))
+                                         .c_str()
+                                   : "not sifted",
+      x.drawing.strokes.size(), x.page.width_mm, x.page.height_mm, style.name.c_str(), r.seconds,
+      x.image_width, x.image_height, x.rmin, t.load, t.field, t.sample, t.sift, t.edges, t.write);
   r.summary = text;
   return r;
 }

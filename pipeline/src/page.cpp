@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "stipple/pipeline/derived.hpp"
 #include "stipple/pipeline/errors.hpp"
 
 namespace stipple::pipeline {
 
-renderer::Page make_page(const RenderSettings& s, int image_width, int image_height) {
+renderer::Page make_page(const RenderSettings& settings, int image_width, int image_height) {
+  const styles::Page& s = settings.style.page;
   if (!std::isfinite(s.dpi) || s.dpi < 1 || s.dpi > 10'000) {
     char problem[80];
     std::snprintf(problem, sizeof problem, "must be between 1 and 10000, got %g", s.dpi);
@@ -16,17 +18,18 @@ renderer::Page make_page(const RenderSettings& s, int image_width, int image_hei
   }
   renderer::Page page;
   page.dpi = s.dpi;
-  page.ink = s.edge_ink;
-  page.paper = s.paper;
-  page.transparent_paper = s.transparent_paper;
-  const double per_unit = s.page_size.unit == SizeUnit::mm   ? 1.0
-                          : s.page_size.unit == SizeUnit::in ? 25.4
-                                                             : 25.4 / s.dpi;
-  const double margin = s.page_size.margin * per_unit;
+  page.ink = to_color(settings.style.edges.color);
+  page.paper = to_color(settings.style.paper.color);
+  page.transparent_paper = transparent_paper(settings.style);
+  const double per_unit = s.unit == styles::Unit::mm   ? 1.0
+                          : s.unit == styles::Unit::in ? 25.4
+                                                       : 25.4 / s.dpi;
+  const double margin = s.margin * per_unit;
   if (!(std::isfinite(margin) && margin >= 0))
     throw SettingsError(Setting::page_margin, "must be >= 0");
   page.margin_mm = margin;
-  const double w = s.page_size.width * per_unit, h = s.page_size.height * per_unit;
+  // An auto side is 0.
+  const double w = s.width.value_or(0) * per_unit, h = s.height.value_or(0) * per_unit;
   const double aspect = double(image_height) / image_width;
   if (w == 0 && h == 0) {
     // The picture's longer side is 200 mm: it fits A4 and a plotter's usual bed.

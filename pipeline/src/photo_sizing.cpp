@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "stipple/pipeline/derived.hpp"
 #include "stipple/pipeline/page.hpp"
 #include "stipple/sizing/stippling_sizing.hpp"
 
@@ -19,10 +20,7 @@ constexpr double kMpsDensity = 0.70;
 }  // namespace
 
 sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& s) {
-  sizing::ToneOptions tone = s.tone;
-  // Ink per cell matches the gray `stipple tone` measures.
-  tone.encoded_luma = s.ink_per_cell;
-  return sizing::load_gray_image(photo, tone);
+  return sizing::load_gray_image(photo, tone_options(s.style));
 }
 
 sizing::GrayImage encoded_gray(const sizing::GrayImage& gray) {
@@ -39,27 +37,28 @@ sizing::GrayImage encoded_gray(const sizing::GrayImage& gray) {
 double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
                    const renderer::Page& page) {
   if (s.rmin > 0) return s.rmin;
-  if (s.spacing_unit == SpacingUnit::mm)
-    return s.spacing / mm_per_image_pixel(page, image_width, image_height);
+  const double spacing = s.style.density.spacing;
+  if (spacing_in_mm(s.style)) return spacing / mm_per_image_pixel(page, image_width, image_height);
   const int long_side = std::max(image_width, image_height);
-  return s.spacing * std::max(1.0, double(long_side) / s.resolution);
+  return spacing * std::max(1.0, double(long_side) / s.resolution);
 }
 
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& s, double rmin) {
+  const double contrast = s.style.tone.contrast, max_slope = s.style.tone.max_slope;
   // Ink per cell: the field only spaces the samples, by the gray the eye sees (encoded), and
   // the dots take the tone from the photo itself.
-  if (s.ink_per_cell)
-    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, s.contrast, s.max_slope);
-  const double density = s.sift ? kSiftedDensity : kMpsDensity;
+  if (ink_per_cell(s.style))
+    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, contrast, max_slope);
+  const double density = s.style.sampling.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
   sizing::GrayImage toned;
   // Matching needs dots of one size for one spacing; relative dots grow with the spacing, so
   // their coverage is the same in every tone and only size_by_tone can carry it.
-  if (s.match_tone && s.contrast > 0 && !s.dot_radius_relative)
-    toned = sizing::coverage_matched(encoded_gray(gray), s.contrast, density, s.dot_scale);
+  if (s.match_tone && contrast > 0 && !dot_radius_relative(s.style))
+    toned = sizing::coverage_matched(encoded_gray(gray), contrast, density, dot_scale(s.style));
   const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
-  return sizing::stippling_sizing_field(field_gray, rmin, s.contrast, s.max_slope);
+  return sizing::stippling_sizing_field(field_gray, rmin, contrast, max_slope);
 }
 
 GridSizing photo_sizing_field(const std::filesystem::path& photo, const RenderSettings& s) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "stipple/pipeline/derived.hpp"
 #include "stipple/pipeline/errors.hpp"
 #include "stipple/pipeline/page.hpp"
 #include "stipple/pipeline/photo_sizing.hpp"
@@ -58,6 +59,8 @@ class StageReporter {
 // includes the page.
 RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
                          StageReporter& progress, Stopwatch& clock) {
+  const styles::Style& style = s.style;
+  const double stroke_width_per_rmin = stroke_scale(style);
   RenderResult result;
   result.image_width = gray.width;
   result.image_height = gray.height;
@@ -71,16 +74,15 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
   // The edges need only the photo: they are traced on a thread of their own while the
   // field is made and sampled and sifted.
   std::future<std::vector<sizing::Polyline>> edges;
-  if (s.edges) {
-    sizing::EdgeOptions edge_options = s.edge_options;
+  if (style.edges.enabled) {
+    sizing::EdgeOptions detector = edge_options(style);
     // The fraction of the diagonal is the same in the working image as in the photo.
-    if (s.edge_min_length_scale)
-      edge_options.min_length =
-          std::min(1.0, *s.edge_min_length_scale * rmin / std::hypot(gray.width, gray.height));
+    detector.min_length =
+        std::min(1.0, edge_min_length_scale(style) * rmin / std::hypot(gray.width, gray.height));
     // Half the stroke's width: the stroke then lies on the dark side of the edge.
-    if (s.edges_dark_side) edge_options.dark_side_offset = 0.5 * s.stroke_scale * rmin;
+    if (style.edges.dark_side) detector.dark_side_offset = 0.5 * stroke_width_per_rmin * rmin;
     edges = std::async(std::launch::async,
-                       [&gray, edge_options] { return sizing::detect_edges(gray, edge_options); });
+                       [&gray, detector] { return sizing::detect_edges(gray, detector); });
   }
   const GridSizing field = photo_sizing_field(gray, s, rmin);
   result.times.field = clock.lap();
@@ -90,16 +92,16 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
 
   progress.stage("sampling");
   MpsOptions mps;
-  mps.seed = s.seed;
+  mps.seed = style.sampling.seed;
   mps.progress = progress.callback();
   result.samples = maximal_poisson_disk_sample(field, mps);
   result.sampled = result.samples.size();
   result.times.sample = clock.lap();
 
-  if (s.sift) {
+  if (style.sampling.sift) {
     progress.stage("sifting");
     SiftOptions options;
-    options.seed = s.seed;
+    options.seed = style.sampling.seed;
     options.progress = progress.callback();
     result.samples = sift(result.samples, field, options);
     result.times.sift = clock.lap();
@@ -108,16 +110,16 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
   renderer::Drawing& drawing = result.drawing;
   drawing.width = gray.width;
   drawing.height = gray.height;
-  drawing.stroke_width = s.stroke_scale * rmin;
+  drawing.stroke_width = stroke_width_per_rmin * rmin;
   if (edges.valid()) {
     progress.stage("edges");
     for (auto& stroke : edges.get()) drawing.strokes.push_back(std::move(stroke));
   }
-  drawing.shape = s.shape;
-  drawing.inks = {renderer::Ink{"dots", s.ink}};
+  drawing.shape = dot_shape(style);
+  drawing.inks = {renderer::Ink{"dots", to_color(style.dots.color)}};
   drawing.metadata = s.metadata;
   drawing.dots.reserve(result.samples.size());
-  if (s.ink_per_cell) {
+  if (ink_per_cell(style)) {
     progress.stage("inking");
     // The darkness the dots print: the photo's, less what the strokes already print.
     const sizing::GrayImage encoded = encoded_gray(gray);
@@ -128,28 +130,30 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
     sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
     for (const sizing::InkDot& d : sizing::ink_dots(result.samples, darkness)) {
       // ink_dots gives a disk's radius; a square of the same area has half-side r sqrt(pi) / 2.
-      const double radius = s.shape == renderer::DotShape::square
+      const double radius = drawing.shape == renderer::DotShape::square
                                 ? d.radius * std::sqrt(std::numbers::pi) / 2
                                 : d.radius;
       drawing.dots.push_back({d.x, d.y, radius});
     }
   } else {
+    const double scale = dot_scale(style), size_by_tone = style.dots.size_by_tone;
+    const bool relative = dot_radius_relative(style);
     for (const Sample& p : result.samples) {
-      double radius = s.dot_scale * (s.dot_radius_relative ? p.r : rmin);
-      if (s.size_by_tone > 0) {
+      double radius = scale * (relative ? p.r : rmin);
+      if (size_by_tone > 0) {
         // The gray a viewer sees (sRGB-encoded), at the dot's pixel.
         const int x = std::clamp(int(p.x), 0, gray.width - 1);
         const int y = std::clamp(int(p.y), 0, gray.height - 1);
-        radius *= 1 - s.size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
+        radius *= 1 - size_by_tone * sizing::linear_to_srgb(gray.at(x, y));
       }
       // A dot shrunk to nothing by size_by_tone is not drawn (the points file keeps it).
       if (radius > 1e-3 * rmin) drawing.dots.push_back({p.x, p.y, radius});
     }
   }
-  if (s.optimize_travel) renderer::order_for_plotting(drawing);
-  result.svg.mode = s.svg_mode;
-  result.svg.pen_width_mm = s.pen_scale * rmin * mm_per_pixel;
-  result.svg.layer_per_ink = s.layer_per_ink;
+  if (style.svg.optimize_travel) renderer::order_for_plotting(drawing);
+  result.svg.mode = svg_mode(style);
+  result.svg.pen_width_mm = pen_scale(style) * rmin * mm_per_pixel;
+  result.svg.layer_per_ink = style.svg.layer_per_color;
   result.times.edges = clock.lap();
   progress.update(1.0);
   return result;

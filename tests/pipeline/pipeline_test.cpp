@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "stipple/pipeline/derived.hpp"
 #include "stipple/pipeline/errors.hpp"
 #include "stipple/pipeline/photo_sizing.hpp"
 #include "stipple/pipeline/render_photo.hpp"
@@ -28,7 +29,7 @@ const std::filesystem::path kCamera =
 RenderSettings quick_settings(std::uint64_t seed = 1) {
   RenderSettings s;
   s.rmin = 4;
-  s.seed = seed;
+  s.style.sampling.seed = seed;
   return s;
 }
 
@@ -66,7 +67,7 @@ TEST(RenderPhoto, DotsAreASiftedMaximalSampleInsideThePhoto) {
   for (const Sample& p : r.samples) {
     ASSERT_TRUE(domain.contains(p.x, p.y)) << p.x << ", " << p.y;
     ASSERT_GE(p.r, s.rmin);
-    ASSERT_LE(p.r, s.rmin * (1 + s.contrast) * (1 + 1e-12));
+    ASSERT_LE(p.r, s.rmin * (1 + s.style.tone.contrast) * (1 + 1e-12));
   }
   EXPECT_TRUE(find_conflicts(r.samples).empty());
   EXPECT_TRUE(uncovered_power_vertices(r.samples, domain).covered());
@@ -74,32 +75,48 @@ TEST(RenderPhoto, DotsAreASiftedMaximalSampleInsideThePhoto) {
   ASSERT_EQ(r.drawing.dots.size(), r.samples.size());
   for (const renderer::Dot& d : r.drawing.dots) {
     ASSERT_TRUE(domain.contains(d.x, d.y));
-    ASSERT_EQ(d.radius, s.dot_scale * s.rmin);
+    ASSERT_EQ(d.radius, dot_scale(s.style) * s.rmin);
   }
+  // dots.radius and edges.width are in spacings: 0.99 / sqrt 2 and 1 / sqrt 2 rmin.
+  EXPECT_DOUBLE_EQ(dot_scale(s.style), 0.99 / std::sqrt(2.0));
   EXPECT_FALSE(r.drawing.strokes.empty());
-  EXPECT_EQ(r.drawing.stroke_width, s.stroke_scale * s.rmin);
+  EXPECT_EQ(r.drawing.stroke_width, stroke_scale(s.style) * s.rmin);
+  EXPECT_DOUBLE_EQ(r.drawing.stroke_width, 4 / std::sqrt(2.0));
 }
 
 TEST(RenderPhoto, AutoPagePutsTheLongSideAt200mm) {
   RenderSettings s = quick_settings();
-  s.edges = false;
+  s.style.edges.enabled = false;
   RenderResult r = render_photo(kCamera, s);
   EXPECT_DOUBLE_EQ(r.page.width_mm, 200);
   EXPECT_DOUBLE_EQ(r.page.height_mm, 200);
   EXPECT_EQ(r.page.dpi, 300);
   EXPECT_TRUE(r.drawing.strokes.empty());
   // The pen width is pen_scale rmin on the page: 200 mm / 512 px a pixel.
-  EXPECT_DOUBLE_EQ(r.svg.pen_width_mm, s.pen_scale * 4 * 200.0 / 512);
+  EXPECT_DOUBLE_EQ(r.svg.pen_width_mm, pen_scale(s.style) * 4 * 200.0 / 512);
+  EXPECT_DOUBLE_EQ(r.svg.pen_width_mm, 0.5 / std::sqrt(2.0) * 4 * 200.0 / 512);
 
   // A margin is added around the picture; one fixed side keeps the aspect ratio.
-  s.page_size.margin = 10;
+  s.style.page.margin = 10;
   r = render_photo(kCamera, s);
   EXPECT_DOUBLE_EQ(r.page.width_mm, 220);
   EXPECT_DOUBLE_EQ(r.page.height_mm, 220);
-  s.page_size = {0, 100, SizeUnit::mm, 5};
+  s.style.page.height = 100;
+  s.style.page.margin = 5;
   r = render_photo(kCamera, s);
   EXPECT_DOUBLE_EQ(r.page.width_mm, 100);
   EXPECT_DOUBLE_EQ(r.page.height_mm, 100);
+  // In inches, and the paper's colour and transparency from paper.color.
+  s.style.page.unit = styles::Unit::in;
+  s.style.page.height = 2;
+  s.style.page.margin = 0;
+  s.style.paper.color = {255, 0, 0, 0};
+  r = render_photo(kCamera, s);
+  EXPECT_DOUBLE_EQ(r.page.height_mm, 50.8);
+  EXPECT_DOUBLE_EQ(r.page.width_mm, 50.8);
+  EXPECT_EQ(r.page.paper.r, 1.0);
+  EXPECT_EQ(r.page.paper.g, 0.0);
+  EXPECT_TRUE(r.page.transparent_paper);
 }
 
 TEST(RenderPhoto, LoadedGrayGivesTheSameResultAsThePath) {
@@ -114,9 +131,9 @@ TEST(PhotoSizingField, IsTheFieldTheRenderSamples) {
   // Unsifted, the render's dots are the MPS of its field: the field from the file must give
   // them exactly, tone matching included.
   RenderSettings s = quick_settings(3);
-  s.sift = false;
-  s.edges = false;
-  s.optimize_travel = false;
+  s.style.sampling.sift = false;
+  s.style.edges.enabled = false;
+  s.style.svg.optimize_travel = false;
   const RenderResult r = render_photo(kCamera, s);
   const GridSizing field = photo_sizing_field(kCamera, s);
   EXPECT_EQ(field.domain().width, 512);
@@ -156,7 +173,7 @@ TEST(RenderPhoto, ReportsEveryStageInOrderAndEndsAtOne) {
 
 TEST(RenderPhoto, ErrorsCarryTheSettingAndTheFigures) {
   RenderSettings s = quick_settings();
-  s.dpi = 0;
+  s.style.page.dpi = 0;
   try {
     render_photo(kCamera, s);
     FAIL() << "dpi 0 accepted";
@@ -166,11 +183,20 @@ TEST(RenderPhoto, ErrorsCarryTheSettingAndTheFigures) {
     EXPECT_EQ(std::string(e.what()), "dpi: must be between 1 and 10000, got 0");
   }
   s = quick_settings();
-  s.dot_scale = 0;
+  s.style.dots.radius = 0;
   EXPECT_THROW(render_photo(kCamera, s), SettingsError);
+  // A dot radius above 10 spacings is refused as the derived dot_scale.
   s = quick_settings();
-  s.page_size.margin = 150;  // auto sides would add the margins; a 250 mm side has no room
-  s.page_size.width = 250;
+  s.style.dots.radius = 20 * s.style.density.spacing;
+  try {
+    render_photo(kCamera, s);
+    FAIL() << "dot_scale 20 accepted";
+  } catch (const SettingsError& e) {
+    EXPECT_EQ(std::string(e.what()), "dot_scale: must be in (0, 10]");
+  }
+  s = quick_settings();
+  s.style.page.margin = 150;  // auto sides would add the margins; a 250 mm side has no room
+  s.style.page.width = 250;
   try {
     render_photo(kCamera, s);
     FAIL() << "margin accepted";
@@ -193,8 +219,14 @@ TEST(RenderPhoto, ErrorsCarryTheSettingAndTheFigures) {
 TEST(StyleSettings, RecordTheStyleSeedAndVersion) {
   styles::Style style = styles::load_style("bold");
   styles::apply_overrides(style, {"sampling.seed=42"});
-  const RenderSettings s = settings_from_style(style);
-  EXPECT_EQ(s.seed, 42u);
+  RenderSettings base;
+  base.rmin = 3;
+  base.metadata.emplace_back("caller", "kept");
+  const RenderSettings s = settings_from_style(style, base);
+  EXPECT_EQ(s.style, style);
+  EXPECT_EQ(s.rmin, 3);
+  ASSERT_EQ(s.metadata.size(), 4u);
+  EXPECT_EQ(s.metadata[0].first, "caller");
   EXPECT_EQ(version(), STIPPLE_VERSION);
   bool has_seed = false, has_version = false, has_style = false;
   for (const auto& [key, value] : s.metadata) {

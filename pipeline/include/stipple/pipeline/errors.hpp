@@ -9,7 +9,10 @@
 
 namespace stipple::pipeline {
 
-/// The RenderSettings value a SettingsError is about.
+/// The value a SettingsError is about: a RenderSettings field (rmin, resolution), a style key
+/// (spacing = density.spacing, size_by_tone = dots.size_by_tone, contrast = tone.contrast, dpi =
+/// page.dpi, page_size = page.width / height or the page they give, page_margin = page.margin)
+/// or a quantity derived from keys (derived.hpp: pen_scale, dot_scale, stroke_scale).
 enum class Setting {
   rmin,
   spacing,
@@ -20,11 +23,11 @@ enum class Setting {
   dot_scale,
   stroke_scale,
   dpi,
-  page_size,    // page_size.width / height, or the page they give
-  page_margin,  // page_size.margin
+  page_size,
+  page_margin,
 };
 
-/// The RenderSettings field's name, e.g. "dot_scale", "page_size.margin".
+/// The setting's name, e.g. "dot_scale", "page_size.margin".
 const char* setting_name(Setting setting);
 
 /// A setting out of range. problem() says what is wrong, without naming the setting (e.g.

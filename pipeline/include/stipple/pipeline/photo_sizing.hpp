@@ -13,11 +13,11 @@
 namespace stipple::pipeline {
 
 /// The photo's gray values as the settings see them: sizing::load_gray_image with
-/// settings.tone. Throws sizing::ImageError for a file that is not a readable image, and
-/// InvalidArgument for tone options out of range.
+/// tone_options(settings.style) (derived.hpp). Throws sizing::ImageError for a file that is not a
+/// readable image, and InvalidArgument for tone options out of range.
 sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& settings);
 
-/// rmin in input pixels: settings.rmin when it is > 0, else settings.spacing in its unit
+/// rmin in input pixels: settings.rmin when it is > 0, else density.spacing in its unit
 /// (sampling cells of max(1, long side / resolution) pixels, or mm on `page`).
 double rmin_pixels(const RenderSettings& settings, int image_width, int image_height,
                    const renderer::Page& page);
@@ -25,12 +25,12 @@ double rmin_pixels(const RenderSettings& settings, int image_width, int image_he
 /// The gray a viewer sees: each value sRGB-encoded (deterministic for any thread count).
 sizing::GrayImage encoded_gray(const sizing::GrayImage& gray);
 
-/// The field r = rmin (1 + contrast g'^2) over `gray` (domain: gray's pixels), limited to
-/// settings.max_slope (sizing::limit_slope). With ink_per_cell g' is the encoded gray (the
-/// dots take their ink from the photo, the field only spaces them); else g' is gray
-/// itself, or with match_tone (and contrast > 0 and absolute dot radii) the gray corrected so
-/// that the dots' ink coverage follows 1 - (sRGB-encoded gray) at the density of a sifted
-/// (settings.sift) or maximal sample (sizing::coverage_matched). Deterministic for any thread
+/// The field r = rmin (1 + tone.contrast g'^2) over `gray` (domain: gray's pixels), limited to
+/// tone.max_slope (sizing::limit_slope). With ink_per_cell g' is the encoded gray (the dots
+/// take their ink from the photo, the field only spaces them); else g' is gray itself, or with
+/// match_tone (and contrast > 0 and absolute dot radii) the gray corrected so that the dots'
+/// ink coverage follows 1 - (sRGB-encoded gray) at the density of a sifted (sampling.sift) or
+/// maximal sample (sizing::coverage_matched). Deterministic for any thread
 /// count. Throws InvalidArgument for an empty image or rmin not finite and > 0.
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& settings,
                               double rmin);

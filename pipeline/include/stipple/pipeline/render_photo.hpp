@@ -31,7 +31,7 @@ struct RenderResult {
   double rmin = 0;                        // input pixels
   std::vector<Sample> samples;            // final dots' centers and disk radii, input pixels
   std::size_t sampled = 0;                // points of the MPS before sifting
-  renderer::Drawing drawing;              // in plotting order when optimize_travel
+  renderer::Drawing drawing;              // in plotting order when svg.optimize_travel
   renderer::Page page;
   renderer::SvgOptions svg;  // pen width resolved to mm
   StageTimes times;
@@ -45,7 +45,7 @@ struct RenderResult {
 RenderResult render_photo(const std::filesystem::path& photo, const RenderSettings& settings,
                           const StageProgress& progress = {});
 
-/// The same from gray values already loaded with settings.tone (load_photo); its "loading"
+/// The same from gray values already loaded by load_photo; its "loading"
 /// stage only makes the page.
 RenderResult render_photo(const sizing::GrayImage& gray, const RenderSettings& settings,
                           const StageProgress& progress = {});
