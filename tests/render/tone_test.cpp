@@ -65,8 +65,12 @@ TEST_F(Tone, FlatPatchesPrintTheirDarkness) {
     for (const float v : r.darkness) sum += v;
     const double ink = sum / double(r.darkness.size());
     EXPECT_NEAR(ink, 1.0 - gray, 0.03) << "darkness " << d;
-    if (d == 1.0) EXPECT_GE(ink, 0.90);
-    if (d == 0.0) EXPECT_EQ(ink, 0.0) << "a white photo has no dot";
+    if (d == 1.0) {
+      EXPECT_GE(ink, 0.90);
+    }
+    if (d == 0.0) {
+      EXPECT_EQ(ink, 0.0) << "a white photo has no dot";
+    }
   }
   // The points file keeps the samples, which carry the guarantees, white or not.
   EXPECT_GT(read_file(dir / "out.csv").size(), 1000u);
