@@ -241,36 +241,38 @@ unsigned cairo_byte(double v) {
   return unsigned(std::clamp(v, 0.0, 1.0) * 65535 + 0.5) >> 8;
 }
 
-// Rasterizes the dots straight into a Cairo image surface's pixels (flushed, marked dirty
-// after), ink by ink in the drawing's order, each dot composited OVER what is there with its
-// exact-area coverage (raster.hpp). `coverage_only`: an A8 surface that receives coverage;
-// otherwise an RGB24/ARGB32 one (native-endian, premultiplied, opaque inks) receiving colors.
-void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing& drawing,
-                    const Placement& pl, double px_per_mm, const InkGroups& groups) {
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const std::ptrdiff_t stride = cairo_image_surface_get_stride(surface);
-  const int width = cairo_image_surface_get_width(surface);
-  const int height = cairo_image_surface_get_height(surface);
-  const double scale = px_per_mm * pl.scale_mm;
-  const double ox = px_per_mm * pl.offset_x_mm, oy = px_per_mm * pl.offset_y_mm;
+// Pixels of a raster: `bytes` per pixel (1: A8 coverage; 4: native-endian premultiplied
+// RGB24/ARGB32, opaque inks).
+struct Canvas {
+  unsigned char* data;
+  std::ptrdiff_t stride;
+  int width, height, bytes;
+};
+
+// Draws `dots_of(k)` (indices into drawing.dots) ink by ink in the drawing's order, each dot
+// composited OVER what is there with its exact-area coverage (raster.hpp), a dot's center and
+// radius mapped by x' = ox + scale x (the same for y).
+template <class DotsOf>
+void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& groups, double scale,
+               double ox, double oy, DotsOf&& dots_of) {
   const auto each_dot = [&](std::span<const std::size_t> dots, auto&& pixel) {
     for (const std::size_t i : dots) {
       const Dot& d = drawing.dots[i];
       const double x = ox + scale * d.x, y = oy + scale * d.y, r = scale * d.radius;
       if (drawing.shape == DotShape::square) {
-        raster::square_coverage(x, y, r, width, height, pixel);
+        raster::square_coverage(x, y, r, canvas.width, canvas.height, pixel);
       } else {
-        raster::disk_coverage(x, y, r, width, height, pixel);
+        raster::disk_coverage(x, y, r, canvas.width, canvas.height, pixel);
       }
     }
   };
   for (std::size_t k = 0; k < groups.inks.size(); ++k) {
-    const auto dots = groups.dots_of(k);
+    const std::span<const std::size_t> dots = dots_of(k);
     if (dots.empty()) continue;
-    if (coverage_only) {
+    if (canvas.bytes == 1) {
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
-        unsigned char& p = data[y * stride + x];
+        unsigned char& p = canvas.data[y * canvas.stride + x];
         p = a == 255 ? 255 : raster::blend_byte(p, 255, a);
       });
     } else {
@@ -279,7 +281,7 @@ void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing&
                                 cairo_byte(ink.b);
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
-        auto* p = reinterpret_cast<std::uint32_t*>(data + y * stride) + x;
+        auto* p = reinterpret_cast<std::uint32_t*>(canvas.data + y * canvas.stride) + x;
         if (a == 255) {
           *p = src;
           return;
@@ -292,6 +294,96 @@ void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing&
         }
         *p = out;
       });
+    }
+  }
+}
+
+// The sub-pixels per pixel side at which the dots are drawn. Compositing each dot's exact
+// coverage OVER the others treats two dots sharing a pixel as if they covered independent
+// parts of it, which small dots do not: touching dots leave the pixel lighter than their
+// union, and the PNG of a fine stipple prints lighter than its PDF (hubble_deep_field.jpg at
+// 300 dpi, dots of about 2.5 px: a bias of -0.012 in `stipple tone`, -0.002 at 600 dpi). The
+// error goes with the share of a dot's ink on its rim pixels, about 2 / r for radius r px,
+// so dots are drawn at sub-pixels that make their median radius at least kMinSubpixelRadius.
+constexpr double kMinSubpixelRadius = 6.0;
+constexpr int kMaxSupersample = 4;
+
+int dot_supersample(const Drawing& drawing, double scale) {
+  if (drawing.dots.empty()) return 1;
+  std::vector<double> radii;
+  radii.reserve(drawing.dots.size());
+  for (const Dot& d : drawing.dots) radii.push_back(scale * d.radius);
+  const auto mid = radii.begin() + std::ptrdiff_t(radii.size() / 2);
+  std::nth_element(radii.begin(), mid, radii.end());
+  if (!(*mid > 0)) return 1;
+  return std::clamp(int(std::ceil(kMinSubpixelRadius / *mid - 1e-9)), 1, kMaxSupersample);
+}
+
+// Rasterizes the dots straight into a Cairo image surface's pixels (flushed, marked dirty
+// after): `coverage_only`, an A8 surface that receives coverage; otherwise an RGB24/ARGB32
+// one receiving colors. Small dots are drawn at n x n sub-pixels (dot_supersample) a band of
+// rows at a time, each sub-pixel starting as its pixel, and each pixel becomes the mean of
+// its sub-pixels: the memory stays that of the page plus one band.
+void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing& drawing,
+                    const Placement& pl, double px_per_mm, const InkGroups& groups) {
+  const Canvas page{cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface),
+                    cairo_image_surface_get_width(surface),
+                    cairo_image_surface_get_height(surface), coverage_only ? 1 : 4};
+  const double scale = px_per_mm * pl.scale_mm;
+  const double ox = px_per_mm * pl.offset_x_mm, oy = px_per_mm * pl.offset_y_mm;
+  const int n = dot_supersample(drawing, scale);
+  if (n == 1) {
+    draw_dots(page, drawing, groups, scale, ox, oy, [&](std::size_t k) { return groups.dots_of(k); });
+    cairo_surface_mark_dirty(surface);
+    return;
+  }
+  // Bands of rows; each dot is listed, per ink, in every band its extent touches.
+  constexpr int kBandRows = 64;
+  const int bands = (page.height + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<std::vector<std::size_t>>> listed(
+      std::size_t(bands), std::vector<std::vector<std::size_t>>(groups.inks.size()));
+  for (std::size_t k = 0; k < groups.inks.size(); ++k) {
+    for (const std::size_t i : groups.dots_of(k)) {
+      const Dot& d = drawing.dots[i];
+      const double y = oy + scale * d.y, r = scale * d.radius;
+      // Generous by a pixel: a dot's pixels are found by the dot itself.
+      const double lo = std::floor(y - r) - 1, hi = std::ceil(y + r) + 1;
+      if (!(hi >= 0 && lo < page.height)) continue;  // also drops NaN
+      const int first = std::max(0, int(lo) / kBandRows);
+      const int last = std::min(bands - 1, int(hi) / kBandRows);
+      for (int b = first; b <= last; ++b) listed[std::size_t(b)][k].push_back(i);
+    }
+  }
+  const int sub_width = page.width * n;
+  const std::ptrdiff_t sub_stride = std::ptrdiff_t(sub_width) * page.bytes;
+  std::vector<unsigned char> band(std::size_t(sub_stride) * kBandRows * n);
+  const int area = n * n;
+  for (int b = 0; b < bands; ++b) {
+    const int y0 = b * kBandRows, rows = std::min(kBandRows, page.height - y0);
+    const Canvas sub{band.data(), sub_stride, sub_width, rows * n, page.bytes};
+    for (int y = 0; y < rows; ++y) {  // every sub-pixel starts as its pixel
+      const unsigned char* in = page.data + std::ptrdiff_t(y0 + y) * page.stride;
+      unsigned char* out = band.data() + std::ptrdiff_t(y) * n * sub_stride;
+      for (int x = 0; x < page.width; ++x)
+        for (int i = 0; i < n; ++i)
+          std::memcpy(out + (std::ptrdiff_t(x) * n + i) * page.bytes, in + std::ptrdiff_t(x) * page.bytes,
+                      std::size_t(page.bytes));
+      for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
+    }
+    draw_dots(sub, drawing, groups, scale * n, ox * n, (oy - y0) * n,
+              [&](std::size_t k) { return std::span<const std::size_t>(listed[std::size_t(b)][k]); });
+    for (int y = 0; y < rows; ++y) {
+      unsigned char* out = page.data + std::ptrdiff_t(y0 + y) * page.stride;
+      const unsigned char* in = band.data() + std::ptrdiff_t(y) * n * sub_stride;
+      for (int x = 0; x < page.width; ++x) {
+        for (int c = 0; c < page.bytes; ++c) {
+          unsigned sum = 0;
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+              sum += in[j * sub_stride + (std::ptrdiff_t(x) * n + i) * page.bytes + c];
+          out[std::ptrdiff_t(x) * page.bytes + c] = std::uint8_t((sum + area / 2) / area);
+        }
+      }
     }
   }
   cairo_surface_mark_dirty(surface);

@@ -422,3 +422,36 @@ TEST(Writers, RasterInkIsTheDotsArea) {
 
 }  // namespace
 }  // namespace stipple::renderer
+
+namespace stipple::renderer {
+namespace {
+
+// Two dots that share a pixel are not independent coverage: small touching or overlapping
+// dots, each composited with its own exact area, print lighter or darker than their union.
+// The raster draws small dots on sub-pixels, so a fine stipple's ink is its union's area: here
+// a square grid of dots of radius 2 px, 1.6 radii apart (each overlaps its four neighbours,
+// never three at once), whose union is exact: per grid cell, one disk less two lenses.
+TEST(Writers, SmallOverlappingDotsPrintTheAreaOfTheirUnion) {
+  const double r = 0.5, s = 1.6 * r;  // drawing units; 100 dpi on 100 mm: 3.94 px a unit
+  Drawing d;
+  d.width = d.height = 100;
+  for (int j = 0; j < 125; ++j)
+    for (int i = 0; i < 125; ++i) d.dots.push_back({0.13 + s * i, 0.29 + s * j, r, 0});
+  Page page{.width_mm = 100, .height_mm = 100, .dpi = 100};  // dots of radius 1.97 px
+  TempDir dir;
+  write_drawing(d, page, dir / "a.png", OutputFormat::raster);
+  const Raster png = read_raster(dir / "a.png");
+  ASSERT_EQ(png.channels, 1);
+  const double lens = 2 * r * r * std::acos(s / (2 * r)) - 0.5 * s * std::sqrt(4 * r * r - s * s);
+  const double union_share = (std::numbers::pi * r * r - 2 * lens) / (s * s);
+  // The grid's inner part (the page edge cuts the outer dots): a margin of 2 units.
+  const double px = png.width / 100.0;
+  double sum = 0;
+  int n = 0;
+  for (int y = int(2 * px); y < int(98 * px); ++y)
+    for (int x = int(2 * px); x < int(98 * px); ++x, ++n) sum += 1 - png.at(x, y, 0);
+  EXPECT_NEAR(sum / n / union_share, 1.0, 0.005) << union_share;
+}
+
+}  // namespace
+}  // namespace stipple::renderer
