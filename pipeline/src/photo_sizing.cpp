@@ -45,10 +45,11 @@ double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
 
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& s, double rmin) {
   const double contrast = s.style.tone.contrast, max_slope = s.style.tone.max_slope;
+  const double detail = s.style.density.detail, finest = s.style.density.finest;
   // Ink per cell: the field only spaces the samples, by the gray the eye sees (encoded), and
   // the dots take the tone from the photo itself.
   if (ink_per_cell(s.style))
-    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, contrast, max_slope);
+    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, contrast, max_slope, detail, finest);
   const double density = s.style.sampling.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).
@@ -58,7 +59,7 @@ GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSetting
   if (s.match_tone && contrast > 0 && !dot_radius_relative(s.style))
     toned = sizing::coverage_matched(encoded_gray(gray), contrast, density, dot_scale(s.style));
   const sizing::GrayImage& field_gray = toned.empty() ? gray : toned;
-  return sizing::stippling_sizing_field(field_gray, rmin, contrast, max_slope);
+  return sizing::stippling_sizing_field(field_gray, rmin, contrast, max_slope, detail, finest);
 }
 
 GridSizing photo_sizing_field(const std::filesystem::path& photo, const RenderSettings& s) {

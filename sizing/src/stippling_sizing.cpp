@@ -47,13 +47,36 @@ void limit_slope(std::vector<float>& radii, int columns, int rows, double cell_w
       for (const Step& s : forward) relax(i, j, -s.di, -s.dj, s.cost);
 }
 
+std::vector<float> local_detail(const std::vector<float>& gray, int columns, int rows) {
+  if (gray.size() != std::size_t(columns) * std::size_t(rows))
+    throw InvalidArgument("local_detail: gray values do not match the grid");
+  // Sobel / 8: the gray's change from one cell to the next (a cell is about r_min / sqrt 2).
+  const cv::Mat g(rows, columns, CV_32F, const_cast<float*>(gray.data()));
+  cv::Mat gx, gy, magnitude, smooth;
+  cv::Sobel(g, gx, CV_32F, 1, 0, 3, 1.0 / 8, 0, cv::BORDER_REFLECT);
+  cv::Sobel(g, gy, CV_32F, 0, 1, 3, 1.0 / 8, 0, cv::BORDER_REFLECT);
+  cv::magnitude(gx, gy, magnitude);
+  cv::GaussianBlur(magnitude, smooth, cv::Size(0, 0), kDetailBlurCells, kDetailBlurCells,
+                   cv::BORDER_REFLECT);
+  std::vector<float> out(gray.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = float(std::clamp(double(smooth.at<float>(int(i))) / kDetailFullChange, 0.0, 1.0));
+  return out;
+}
+
 stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast,
-                                           double max_slope) {
+                                           double max_slope, double detail_gain,
+                                           double detail_floor) {
   if (image.empty() || image.values.size() != std::size_t(image.width) * image.height)
     throw InvalidArgument("sizing field: empty image");
   if (!std::isfinite(rmin) || rmin <= 0) throw InvalidArgument("rmin must be finite and > 0");
   if (!std::isfinite(contrast) || contrast < 0)
     throw InvalidArgument("contrast must be finite and >= 0");
+  if (!std::isfinite(detail_gain) || detail_gain < 0)
+    throw InvalidArgument("the detail gain must be finite and >= 0");
+  if (!(detail_floor > 0 && detail_floor <= 1))
+    throw InvalidArgument("the detail floor must be in (0, 1]");
+  const double finest = rmin * detail_floor;
 
   const double side = sampling_cell_side(rmin);
   const int columns = std::max(1, int(std::ceil(image.width / side - 1e-9)));
@@ -67,9 +90,13 @@ stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, 
     cv::resize(src, dst, cv::Size(columns, rows), 0, 0, cv::INTER_AREA);
     g.assign(dst.begin<float>(), dst.end<float>());
   }
-  for (float& v : g) {
-    const double gv = std::clamp(double(v), 0.0, 1.0);
-    v = float(rmin * (1.0 + contrast * gv * gv));
+  const std::vector<float> detail =
+      detail_gain > 0 ? local_detail(g, columns, rows) : std::vector<float>();
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double gv = std::clamp(double(g[i]), 0.0, 1.0);
+    const double finer = detail.empty() ? 1.0 : 1.0 + detail_gain * detail[i];
+    const double r = rmin * (1.0 + contrast * gv * gv);
+    g[i] = float(finer == 1.0 ? r : std::max(finest, r / finer));
   }
   const double cell_width = double(image.width) / columns;
   const double cell_height = double(image.height) / rows;

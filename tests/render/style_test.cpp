@@ -225,9 +225,9 @@ TEST_F(RenderStyle, StyleMistakesFailWithTheStylesExitCodes) {
                       "stipple: error: --set:1:17: density.spacing = 0.0001 makes dots.radius / "
                       "density.spacing = 9900, which must be in (0, 10]\n",
                       "--dot-scale"},
-           std::tuple{"edges.width=15",
-                      "stipple: error: --set:1:13: edges.width = 15 makes "
-                      "edges.width / density.spacing = 10.606601717798211, "
+           std::tuple{"edges.width=18",
+                      "stipple: error: --set:1:13: edges.width = 18 makes "
+                      "edges.width / density.spacing = 10.285714285714286, "
                       "which must be in (0, 10]\n",
                       "--stroke-scale"},
            std::tuple{"page.dpi=0.5",

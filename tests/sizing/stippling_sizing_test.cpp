@@ -66,6 +66,62 @@ TEST(StipplingSizing, BadArgumentsAreRejected) {
   EXPECT_THROW(stippling_sizing_field(image, NAN, 9), stipple::InvalidArgument);
   EXPECT_THROW(stippling_sizing_field(image, 1, -1), stipple::InvalidArgument);
   EXPECT_THROW(stippling_sizing_field(GrayImage{}, 1, 9), stipple::InvalidArgument);
+  EXPECT_THROW(stippling_sizing_field(image, 1, 9, 0, -1), stipple::InvalidArgument);
+  EXPECT_THROW(stippling_sizing_field(image, 1, 9, 0, NAN), stipple::InvalidArgument);
+  EXPECT_THROW(stippling_sizing_field(image, 1, 9, 0, 1, 0), stipple::InvalidArgument);
+  EXPECT_THROW(stippling_sizing_field(image, 1, 9, 0, 1, 1.5), stipple::InvalidArgument);
+  EXPECT_THROW(local_detail({0.5f, 0.5f}, 3, 1), stipple::InvalidArgument);
+}
+
+// A gray step (0.2 left of x = 20, 0.8 right of it) on a 40 x 10 grid.
+GrayImage step(float left, float right) {
+  GrayImage image;
+  image.width = 40;
+  image.height = 10;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) image.values.push_back(x < 20 ? left : right);
+  return image;
+}
+
+TEST(StipplingSizing, DetailIsZeroWhereFlatAndFullAtAStrongEdge) {
+  const GrayImage flat = step(0.6f, 0.6f);
+  for (const float e : local_detail(flat.values, flat.width, flat.height)) EXPECT_EQ(e, 0.0f);
+  const GrayImage edge = step(0.2f, 0.8f);
+  const std::vector<float> e = local_detail(edge.values, edge.width, edge.height);
+  const auto at = [&](int x) { return e[std::size_t(5 * edge.width + x)]; };
+  EXPECT_EQ(at(19), 1.0f);  // a change of 0.6 between cells: far above kDetailFullChange
+  EXPECT_EQ(at(20), 1.0f);
+  EXPECT_LT(at(15), 0.01f);  // beyond the blur, nothing
+  EXPECT_LT(at(25), 0.01f);
+  // A weak edge (a change of 0.03 across it) gives partial detail, in proportion.
+  const GrayImage weak = step(0.5f, 0.53f);
+  const std::vector<float> w = local_detail(weak.values, weak.width, weak.height);
+  const float w20 = w[std::size_t(5 * weak.width + 20)];
+  EXPECT_GT(w20, 0.05f);
+  EXPECT_LT(w20, 0.3f);
+}
+
+TEST(StipplingSizing, DetailMakesEdgesFinerDownToTheFloor) {
+  const double rmin = std::numbers::sqrt2, contrast = 2, gain = 1.5, floor = 0.64;
+  const GrayImage edge = step(0.2f, 0.8f);
+  const GridSizing plain = stippling_sizing_field(edge, rmin, contrast);
+  const GridSizing fine = stippling_sizing_field(edge, rmin, contrast, 0, gain, floor);
+  for (int x = 0; x < 40; ++x) {
+    const double px = x + 0.5, py = 5.5;
+    const double r = plain.radius(px, py), f = fine.radius(px, py);
+    EXPECT_LE(f, r + 1e-6) << x;
+    EXPECT_GE(f, floor * rmin - 1e-6) << x;
+    if (x <= 14 || x >= 26) {
+      EXPECT_NEAR(f, r, 0.01 * r) << x;  // flat: as without detail
+    }
+  }
+  // At the edge: the light side's r divided by the full 1 + gain, the dark side's floored.
+  EXPECT_NEAR(fine.radius(20.5, 5.5), plain.radius(20.5, 5.5) / (1 + gain), 1e-5);
+  EXPECT_NEAR(fine.radius(19.5, 5.5), floor * rmin, 1e-5);
+  // With the slope limit after it, the refined field keeps its Lipschitz bound.
+  const GridSizing limited = stippling_sizing_field(edge, rmin, contrast, 0.5, gain, floor);
+  for (int x = 0; x + 1 < 40; ++x)
+    EXPECT_LE(std::abs(limited.radius(x + 1.5, 5.5) - limited.radius(x + 0.5, 5.5)), 0.5 + 1e-5);
 }
 
 TEST(StipplingSizing, CoverageMatchingIsMonotonicAndInvertsTheCoverageModel) {

@@ -23,8 +23,21 @@ double sampling_cell_side(double rmin);
 /// Euclidean), so that r'(x) <= r'(y) + L |x - y|. A disk of a light area then reaches past a
 /// tone edge by at most the dark side's own radius (r - d <= r_dark + (L - 1) d), and the
 /// dark side of the edge keeps its dots instead of a white halo. L = 0 leaves r as it is.
+/// With `detail_gain` D > 0, r is first divided by 1 + D e(x), e the local_detail of the
+/// cells' gray, but not below `detail_floor` x rmin (in (0, 1]): detail (edges, texture) gets
+/// finer dots than a flat area of the same tone, so that the art keeps the photo's small
+/// shapes, where coarse dots scatter their ink. The floor bounds what that costs: the
+/// sampler's work grows with the area over the smallest radius squared.
 stipple::GridSizing stippling_sizing_field(const GrayImage& image, double rmin, double contrast,
-                                           double max_slope = 0);
+                                           double max_slope = 0, double detail_gain = 0,
+                                           double detail_floor = 1);
+
+/// How much detail each cell of a row-major `columns` x `rows` grid of gray values shows, in
+/// [0, 1]: the gray's gradient (its change from one cell to the next, Sobel), blurred by a
+/// Gaussian of kDetailBlurCells, over kDetailFullChange, clamped. Exposed for tests.
+inline constexpr double kDetailBlurCells = 1.0;
+inline constexpr double kDetailFullChange = 0.1;
+std::vector<float> local_detail(const std::vector<float>& gray, int columns, int rows);
 
 /// The Lipschitz limit on its own: row-major `columns` x `rows` radii on cells of
 /// cell_width x cell_height, in place. Exposed for tests. Throws InvalidArgument unless
