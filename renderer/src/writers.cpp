@@ -3,10 +3,10 @@
 #include "stipple/imageio/image_io.hpp"
 #include "stipple/sampling/huge_pages.hpp"
 
+#include "pdf.hpp"
 #include "png.hpp"
 #include "raster.hpp"
 
-#include <cairo-pdf.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -118,70 +118,6 @@ void check_cairo(cairo_status_t status, const char* what) {
     throw RenderError(std::string(what) + ": " + cairo_status_to_string(status));
 }
 
-// Adds the dots to the current path (one sub-path each, all wound the same way so that the
-// nonzero rule fills their union).
-void add_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
-  for (const std::size_t i : dots) {
-    const Dot& d = drawing.dots[i];
-    if (drawing.shape == DotShape::square) {
-      cairo_rectangle(cr, d.x - d.radius, d.y - d.radius, 2 * d.radius, 2 * d.radius);
-    } else {
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, d.x, d.y, d.radius, 0, 2 * std::numbers::pi);
-      cairo_close_path(cr);
-    }
-  }
-}
-
-// Fills the dots, at most kDotsPerPath a path.
-void fill_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
-  for (std::size_t start = 0; start < dots.size(); start += kDotsPerPath) {
-    add_dots(cr, drawing, dots.subspan(start, std::min(kDotsPerPath, dots.size() - start)));
-    cairo_fill(cr);
-  }
-}
-
-// Round dots as PDF draws them most compactly: a degenerate subpath, a single point closed,
-// stroked with round caps, which PDF paints as a filled circle of the line width (ISO 32000-1,
-// 8.5.3.2). Cairo writes a move and a close as "x y m h": two numbers a dot, a twelfth of the
-// path of a four-Bezier circle and half of a zero-length segment "x y m x y l", so Cairo
-// formats and compresses that much less.
-// A stroke has one width, so this pays only for runs of equal radii (dots sized by density
-// spacing alone); dots whose radius few others share are filled circles as before.
-void add_round_dots(cairo_t* cr, const Drawing& drawing, std::span<const std::size_t> dots) {
-  constexpr std::size_t kMinRun = 64;
-  std::vector<std::size_t> order(dots.begin(), dots.end());
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return drawing.dots[a].radius < drawing.dots[b].radius;
-  });
-  std::vector<std::size_t> filled;
-  cairo_save(cr);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (std::size_t start = 0; start < order.size();) {
-    const double radius = drawing.dots[order[start]].radius;
-    std::size_t end = start;
-    while (end < order.size() && drawing.dots[order[end]].radius == radius) ++end;
-    if (end - start < kMinRun) {
-      filled.insert(filled.end(), order.begin() + std::ptrdiff_t(start),
-                    order.begin() + std::ptrdiff_t(end));
-    } else {
-      cairo_set_line_width(cr, 2 * radius);
-      for (std::size_t i = start; i < end; i += kDotsPerPath) {
-        for (std::size_t j = i; j < std::min(end, i + kDotsPerPath); ++j) {
-          const Dot& d = drawing.dots[order[j]];
-          cairo_move_to(cr, d.x, d.y);
-          cairo_close_path(cr);
-        }
-        cairo_stroke(cr);
-      }
-    }
-    start = end;
-  }
-  cairo_restore(cr);
-  std::sort(filled.begin(), filled.end());  // back in drawing order
-  fill_dots(cr, drawing, filled);
-}
-
 // Cairo user units of `units_per_mm` (points for PDF, pixels for raster) to drawing units.
 void set_drawing_transform(cairo_t* cr, const Placement& pl, double units_per_mm) {
   cairo_scale(cr, units_per_mm, units_per_mm);
@@ -207,33 +143,6 @@ void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColo
     if (each) cairo_stroke(cr);
   }
   cairo_stroke(cr);
-}
-
-// Draws the page in Cairo user units of `units_per_mm`: the paper unless it is transparent,
-// each ink's dots in fills of at most kDotsPerPath dots, then the edge strokes in Page::ink.
-template <class SetColor>
-void draw_cairo(cairo_t* cr, const Drawing& drawing, const Page& page, const InkGroups& groups,
-                double units_per_mm, SetColor set_color) {
-  const Placement pl = place(drawing, page);
-  if (!page.transparent_paper) {
-    set_color(cr, page.paper);
-    cairo_paint(cr);
-  }
-  cairo_save(cr);
-  set_drawing_transform(cr, pl, units_per_mm);
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);  // overlapping dots are one union of ink
-  for (std::size_t k = 0; k < groups.inks.size(); ++k) {
-    const auto dots = groups.dots_of(k);
-    if (dots.empty()) continue;
-    set_color(cr, groups.inks[k].color);
-    if (drawing.shape == DotShape::circle) {
-      add_round_dots(cr, drawing, dots);
-    } else {
-      fill_dots(cr, drawing, dots);
-    }
-  }
-  draw_strokes(cr, drawing, page, set_color);
-  cairo_restore(cr);
 }
 
 // The 8 bits Cairo composites for a color channel in [0, 1] (through pixman's 16 bits).
@@ -305,7 +214,7 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
 // 300 dpi, dots of about 2.5 px: a bias of -0.012 in `stipple tone`, -0.002 at 600 dpi). The
 // error goes with the share of a dot's ink on its rim pixels, about 2 / r for radius r px,
 // so dots are drawn at sub-pixels that make their median radius at least kMinSubpixelRadius.
-constexpr double kMinSubpixelRadius = 6.0;
+constexpr double kMinSubpixelRadius = 4.0;
 constexpr int kMaxSupersample = 4;
 
 int dot_supersample(const Drawing& drawing, double scale) {
@@ -802,29 +711,101 @@ void write_svg(const Drawing& drawing, const Page& page, const fs::path& file,
   out.close();
 }
 
+// Round dots as PDF draws them most compactly: a degenerate subpath, a single point closed,
+// stroked with round caps, which PDF paints as a filled circle of the line width (ISO 32000-1,
+// 8.5.3.2): "x y m h", two numbers a dot where a four-Bezier circle has 26, and the width when
+// it changes. Consecutive dots of one width are one path (up to kDotsPerPath), so dots sized
+// by the spacing alone set the width once. (pdftoppm at 300 dpi shows camera.png's default
+// render 0.013 lighter than the PNG either way, filled circles or these: its anti-aliasing;
+// at 1200 dpi both agree with the PNG within 0.001.)
+void add_round_dots(pdf::ContentStream& c, const Drawing& drawing,
+                    std::span<const std::size_t> dots) {
+  double width = -1;
+  std::size_t in_path = 0;
+  for (const std::size_t i : dots) {
+    const Dot& d = drawing.dots[i];
+    if (2 * d.radius != width || in_path == kDotsPerPath) {
+      if (in_path) c.op("S");
+      in_path = 0;
+      if (2 * d.radius != width) {
+        width = 2 * d.radius;
+        c << width;
+        c.op("w");
+      }
+    }
+    c << d.x << d.y;
+    c.op("m h");
+    ++in_path;
+  }
+  if (in_path) c.op("S");
+}
+
+// The page as PDF (pdf.hpp), in the order of the other writers: the paper unless it is
+// transparent, each ink's dots, then the edge strokes in Page::ink. Squares are rectangles;
+// every subpath is wound the same way, so the nonzero rule fills the dots' union. Coordinates
+// are drawing units under one `cm`, with the decimals that resolve 1/1000 mm on the page.
 void write_pdf(const Drawing& drawing, const Page& page, const fs::path& file) {
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_pdf_surface_create(file.c_str(), page.width_mm * kPointsPerMm,
-                               page.height_mm * kPointsPerMm),
-      cairo_surface_destroy);
-  check_cairo(cairo_surface_status(surface.get()), "cannot create the PDF");
-  // A fixed date keeps the same render byte-identical (Cairo would stamp the clock).
-  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
-                                 "2000-01-01T00:00:00Z");
-  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "stipple");
-  // Cairo 1.16 has no custom keys: the whole metadata goes in the Subject, as TOML.
-  if (!drawing.metadata.empty()) {
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT,
-                                   metadata_toml(drawing).c_str());
+  const double width_pt = page.width_mm * kPointsPerMm, height_pt = page.height_mm * kPointsPerMm;
+  const Placement pl = place(drawing, page);
+  const int decimals =
+      std::clamp(int(std::ceil(std::log10(std::max(1e-9, pl.scale_mm) / 1e-3) - 1e-9)), 2, 6);
+  pdf::ContentStream c(6);
+  c << 1 << 0 << 0 << -1 << 0 << height_pt;
+  c.op("cm");  // y down, as in the drawing
+  if (!page.transparent_paper) {
+    c.color(page.paper.r, page.paper.g, page.paper.b, false);
+    c << 0 << 0 << width_pt << height_pt;
+    c.op("re f");
   }
-  {
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
-                                                          cairo_destroy);
-    draw_cairo(cr.get(), drawing, page, group_by_ink(drawing, page), kPointsPerMm, set_rgb);
-    check_cairo(cairo_status(cr.get()), "cannot draw");
+  const double k = kPointsPerMm * pl.scale_mm;
+  c.op("q");
+  c << k << 0 << 0 << k << kPointsPerMm * pl.offset_x_mm << kPointsPerMm * pl.offset_y_mm;
+  c.op("cm");
+  c.set_decimals(decimals);
+  const InkGroups groups = group_by_ink(drawing, page);
+  const bool round = drawing.shape == DotShape::circle;
+  if (round) c.op("1 J");
+  for (std::size_t g = 0; g < groups.inks.size(); ++g) {
+    const auto dots = groups.dots_of(g);
+    if (dots.empty()) continue;
+    const Color& ink = groups.inks[g].color;
+    c.color(ink.r, ink.g, ink.b, false);
+    if (round) {
+      c.color(ink.r, ink.g, ink.b, true);
+      add_round_dots(c, drawing, dots);
+      continue;
+    }
+    for (std::size_t n = 0; n < dots.size(); ++n) {
+      const Dot& d = drawing.dots[dots[n]];
+      c << d.x - d.radius << d.y - d.radius << 2 * d.radius << 2 * d.radius;
+      c.op("re");
+      if ((n + 1) % kDotsPerPath == 0 || n + 1 == dots.size()) c.op("f");
+    }
   }
-  cairo_surface_finish(surface.get());
-  check_cairo(cairo_surface_status(surface.get()), "cannot write the PDF");
+  if (std::any_of(drawing.strokes.begin(), drawing.strokes.end(),
+                  [](const Stroke& s) { return s.size() >= 2; })) {
+    c.color(page.ink.r, page.ink.g, page.ink.b, true);
+    c << drawing.stroke_width;
+    c.op("w 1 J 1 j");
+    for (const Stroke& s : drawing.strokes) {
+      if (s.size() < 2) continue;
+      c << s[0].x << s[0].y;
+      c.op("m");
+      for (std::size_t i = 1; i < s.size(); ++i) {
+        c << s[i].x << s[i].y;
+        c.op("l");
+      }
+    }
+    c.op("S");
+  }
+  c.op("Q");
+  pdf::Info info;
+  info.creator = "stipple";
+  info.creation_date = "D:20000101000000Z";  // fixed: the same render gives the same bytes
+  // The whole metadata in the Subject, as TOML (the information dictionary has no room for
+  // custom keys that readers show).
+  if (!drawing.metadata.empty()) info.subject = metadata_toml(drawing);
+  pdf::write(file, width_pt, height_pt, c, info);
 }
 
 }  // namespace

@@ -125,7 +125,10 @@ TEST_F(Render, SvgPdfAndPngAgreeAndCountTheSameDots) {
   EXPECT_GT(mean(png_dark), 0.2);
 
   if (have("/usr/bin/pdftoppm")) {
-    const auto p = run_command("/usr/bin/pdftoppm -r 150 -png -singlefile " + q(dir / "a.pdf") +
+    // At 600 dpi: at the PNG's 150, pdftoppm's anti-aliasing of dots of one to three pixels
+    // prints them 0.028 lighter than their area (the PNG draws them on sub-pixels; at 600 dpi
+    // the two agree within 0.002 in mean darkness).
+    const auto p = run_command("/usr/bin/pdftoppm -r 600 -png -singlefile " + q(dir / "a.pdf") +
                                " " + q(dir / "pdf"));
     ASSERT_EQ(p.exit_code, 0) << p.output;
     EXPECT_LT(mean_abs_difference(png_dark, darkness(dir / "pdf.png", 100, 100, 1.0)), 0.02);

@@ -4,3 +4,6 @@ stipple_add_gtest(writers_test.cpp LIBS stipple::renderer stipple::sampling Open
 # The rasterizer is internal to the renderer: its header lives in renderer/src.
 stipple_add_gtest(raster_test.cpp)
 target_include_directories(renderer_raster_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)
+# The PDF writer's pieces (renderer/src/pdf.hpp), internal too.
+stipple_add_gtest(pdf_test.cpp LIBS stipple::renderer)
+target_include_directories(renderer_pdf_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)

@@ -293,10 +293,10 @@ TEST(Writers, RepeatedWritesAreByteIdentical) {
   }
 }
 
-// Round dots of one radius go to the PDF as zero-length round-capped strokes, the few of
-// other radii as filled circles: pdftoppm (what a user prints with) must show the same ink as
-// the PNG, every dot counted once, the strokes' discs where the dots are.
-TEST(Writers, PdfStrokedAndFilledDotsShowTheSameInkAsThePng) {
+// Round dots go to the PDF as zero-length round-capped strokes, those of one radius in one path,
+// the others one by one: pdftoppm (what a user prints with) must show the same ink as the PNG,
+// every dot counted once, the strokes' discs where the dots are.
+TEST(Writers, PdfDotsShowTheSameInkAsThePng) {
   Fixture f;
   f.drawing.dots.clear();
   for (int j = 0; j < 10; ++j)

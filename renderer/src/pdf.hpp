@@ -1,0 +1,53 @@
+#pragma once
+// A small PDF 1.4 writer for the vector writer: one page whose content stream the caller
+// composes with ContentStream (PDF's own path operators, ISO 32000-1 section 8.5), deflated,
+// plus the document information dictionary. A stipple page is tens of thousands of dots; Cairo
+// spent most of a render's writing time formatting and compressing their four-Bezier circles
+// through its generic operators, where a dot here is five numbers' worth of text.
+// Internal to stipple::renderer.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace stipple::renderer::pdf {
+
+/// Composes a content stream. Numbers are written in fixed point with `decimals` digits
+/// (trailing zeros dropped), so the same calls give the same bytes.
+class ContentStream {
+ public:
+  explicit ContentStream(int decimals) : decimals_(decimals) {}
+
+  /// Appends each number, then one space.
+  ContentStream& operator<<(double v);
+  /// Appends an operator (or any text), then a newline.
+  ContentStream& op(std::string_view text);
+  /// Appends a color: "r g b rg" (fill) or "r g b RG" (stroke), channels in [0, 1].
+  ContentStream& color(double r, double g, double b, bool stroke);
+
+  const std::string& text() const { return text_; }
+  int decimals() const { return decimals_; }
+  void set_decimals(int decimals) { decimals_ = decimals; }
+
+ private:
+  std::string text_;
+  int decimals_;
+};
+
+struct Info {
+  std::string creator;        // /Creator and /Producer
+  std::string creation_date;  // a PDF date, "D:20000101000000Z"
+  std::string subject;        // UTF-8; empty: none
+};
+
+/// Writes `file`: one page of width_pt x height_pt points whose content is `content`
+/// (deflated), and `info`. Throws RenderError when the file cannot be written.
+void write(const std::filesystem::path& file, double width_pt, double height_pt,
+           const ContentStream& content, const Info& info);
+
+/// A PDF text string for a UTF-8 value: a literal (escaped) string when it is printable
+/// ASCII, else UTF-16BE with a byte order mark, in hex (malformed UTF-8 becomes U+FFFD).
+/// Exposed for tests.
+std::string text_string(std::string_view utf8);
+
+}  // namespace stipple::renderer::pdf
