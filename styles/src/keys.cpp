@@ -50,6 +50,8 @@ std::string_view type_wanted(FieldKind kind) {
       return "a string";
     case FieldKind::number_or_auto:
       return "a number or \"auto\"";
+    case FieldKind::text_list:
+      return "an array of strings";
   }
   return "?";
 }
@@ -253,6 +255,85 @@ constexpr ColorText color() {
   return {};
 }
 
+// The inks of a colour style: an array of up to max_inks strings, each "name=color" (color as
+// ColorText reads it) or a color name alone, which names the ink too ("cyan"). Names are
+// unique and made of letters, digits, '-' and '_' (an SVG id, a file suffix).
+struct InkList {
+  using type = std::vector<Ink>;
+  static constexpr FieldKind kind = FieldKind::text_list;
+  static std::string text() {
+    return "up to " + std::to_string(max_inks) +
+           " inks, each \"name=#rrggbb\" or a color name (\"cyan\")";
+  }
+  static type read(const Value& value, std::string_view key) {
+    if (value.type != Value::Type::array) wrong_type(value, key, kind);
+    // Empty is the default (no colour): Layer::check refuses it for a colour separation.
+    type inks;
+    for (std::size_t i = 0; i < value.items.size(); ++i) {
+      const Value& item = value.items[i];
+      const std::string what = std::string(key) + "[" + std::to_string(i + 1) + "]";
+      if (i == max_inks) {
+        fail(Kind::out_of_range, item.where,
+             std::string(key) + " has more than " + std::to_string(max_inks) + " inks");
+      }
+      const std::string& text = read_string(item, what);
+      const auto equals = text.find('=');
+      Ink ink;
+      if (equals == std::string::npos) {
+        const auto named = parse_color(text);
+        if (!named || text.empty() || text[0] == '#') {
+          fail(Kind::out_of_range, item.where,
+               what + ": unknown ink name " + quote(text) +
+                   " (a color name such as cyan, magenta, yellow, black, red or blue, or "
+                   "name=#rrggbb)");
+        }
+        ink = {text, *named};
+      } else {
+        ink.name = text.substr(0, equals);
+        const std::string color = text.substr(equals + 1);
+        const auto parsed = parse_color(color);
+        if (!parsed) {
+          fail(Kind::out_of_range, item.where,
+               what + ": " + quote(color) + " is not a color (\"#rgb\", \"#rrggbb\" or a name)");
+        }
+        ink.color = *parsed;
+      }
+      const bool good_name =
+          !ink.name.empty() && ink.name.size() <= 40 &&
+          std::all_of(ink.name.begin(), ink.name.end(), [](char c) {
+            return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                   c == '-' || c == '_';
+          });
+      if (!good_name) {
+        fail(Kind::out_of_range, item.where,
+             what + ": an ink name is 1 to 40 letters, digits, '-' or '_', got " +
+                 quote(ink.name));
+      }
+      if (ink.color.a != 255) {
+        fail(Kind::out_of_range, item.where, what + ": an ink is opaque, got " + quote(text));
+      }
+      for (const Ink& other : inks) {
+        if (other.name == ink.name) {
+          fail(Kind::out_of_range, item.where, what + ": two inks named " + quote(ink.name));
+        }
+      }
+      inks.push_back(std::move(ink));
+    }
+    return inks;
+  }
+  static std::string write(const type& inks) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < inks.size(); ++i) {
+      out += (i ? ", " : "") + quote(inks[i].name + "=" + format_color(inks[i].color));
+    }
+    return out + "]";
+  }
+};
+
+constexpr InkList ink_list() {
+  return {};
+}
+
 // One of a few enum values, by their to_string names (a key may allow fewer than the enum has:
 // density.unit is never `in`).
 template <typename Enum, std::size_t N>
@@ -432,6 +513,17 @@ void Layer::check(const Style& style) const {
                 {{"dots.radius", readable_number(style.dots.radius)},
                  spacing,
                  {"dots.radius_mode", "absolute"}});
+  }
+  if (style.colors.separation != Separation::none && style.colors.inks.empty()) {
+    fail_at({"colors.separation", "colors.inks"},
+            "colors.inks is an empty palette: colors.separation = " +
+                quote(to_string(style.colors.separation)) + " needs 1 to " +
+                std::to_string(max_inks) + " inks");
+  }
+  if (style.colors.separation == Separation::cmyk && style.colors.inks.size() != 4) {
+    fail_at({"colors.separation", "colors.inks"},
+            "colors.separation = \"cmyk\" needs 4 inks (cyan, magenta, yellow, black), got " +
+                std::to_string(style.colors.inks.size()));
   }
   check_ratio("edges.width", style.edges.width, up_to_ten,
               {{"edges.width", readable_number(style.edges.width)}, spacing});

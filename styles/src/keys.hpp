@@ -28,7 +28,7 @@ struct Location {
 
 // A value as the user wrote it, before it is checked against the key's type.
 struct Value {
-  enum class Type { boolean, integer, floating, string, other };
+  enum class Type { boolean, integer, floating, string, array, other };
   Type type = Type::other;
   bool boolean = false;
   std::int64_t integer = 0;
@@ -36,10 +36,11 @@ struct Value {
   std::string string;
   std::string type_name;  // "a string", "an array", ... for messages
   Location where;
+  std::vector<Value> items;  // an array's elements, each with its own location
 };
 
 // What TOML type a key takes: --set reads bare text by it, and wrong-type messages name it.
-enum class FieldKind { boolean, integer, number, text, number_or_auto };
+enum class FieldKind { boolean, integer, number, text, number_or_auto, text_list };
 
 struct Field {
   std::string_view key;  // dotted: "tone.gamma"

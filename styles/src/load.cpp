@@ -5,6 +5,7 @@
 // writable, or checked in one path and not the other.
 
 #include <algorithm>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -23,7 +24,9 @@ using namespace detail;
 constexpr int max_inheritance_depth = 16;
 constexpr std::uintmax_t max_file_size = 1 << 20;  // presets are a few hundred bytes
 
-Value value_of(const toml::node& node, const Location& where) {
+// `locate` gives an array element's location; without it, elements share the array's.
+Value value_of(const toml::node& node, const Location& where,
+               const std::function<Location(const toml::source_region&)>& locate = {}) {
   Value value;
   value.where = where;
   if (auto* b = node.as_boolean()) {
@@ -34,8 +37,13 @@ Value value_of(const toml::node& node, const Location& where) {
     value.type = Value::Type::floating, value.floating = f->get(), value.type_name = "a float";
   } else if (auto* s = node.as_string()) {
     value.type = Value::Type::string, value.string = s->get(), value.type_name = "a string";
-  } else if (node.is_array()) {
-    value.type_name = "an array";
+  } else if (const auto* array = node.as_array()) {
+    value.type = Value::Type::array, value.type_name = "an array";
+    for (const toml::node& element : *array) {
+      Location at = locate ? locate(element.source()) : where;
+      if (at.line == 0) at = where;
+      value.items.push_back(value_of(element, at, locate));
+    }
   } else if (node.is_table()) {
     value.type_name = "a table";
   } else if (node.is_date()) {
@@ -337,7 +345,9 @@ class Loader {
       }
       const Field* field = find_field(item.key);
       if (!field) unknown_key(item.key_at, item.key);
-      layer.apply(style, *field, value_of(*item.node, value_at));
+      layer.apply(style, *field,
+                  value_of(*item.node, value_at,
+                           [&ascii](const toml::source_region& r) { return ascii.locate(r); }));
     }
     layer.check(style);
   }
@@ -365,7 +375,11 @@ std::optional<Value> parse_toml_value(std::string_view text, const Location& whe
   }
   const toml::node* node = table.get("v");
   if (table.size() != 1 || !node) return std::nullopt;
-  return value_of(*node, where);
+  // Columns in "v = TEXT" are 4 past those in TEXT, which starts at where.column.
+  const auto locate = [&where](const toml::source_region& r) {
+    return Location{where.file, where.line, where.column + static_cast<int>(r.begin.column) - 5};
+  };
+  return value_of(*node, where, locate);
 }
 
 std::size_t skip_space(std::string_view text, std::size_t from) {
@@ -446,6 +460,23 @@ void apply_overrides(Style& style, const std::vector<std::string>& assignments) 
     // Strings may be written bare (`#ff0000`, `auto`), so "12" is a name, not a number.
     if (value && field->kind == FieldKind::text && value->type != Value::Type::string) {
       value.reset();
+    }
+    // A list may be written bare too, comma-separated: colors.inks=cyan,magenta,yellow,black.
+    if (field->kind == FieldKind::text_list && (!value || value->type != Value::Type::array) &&
+        !raw.empty() && raw.front() != '[') {
+      Value list;
+      list.type = Value::Type::array, list.type_name = "an array", list.where = value_at;
+      for (std::size_t begin = 0; begin <= raw.size();) {
+        const std::size_t comma = std::min(raw.find(',', begin), raw.size());
+        const std::size_t first = skip_space(raw, begin);
+        Value item;
+        item.type = Value::Type::string, item.type_name = "a string";
+        item.string = std::string(trim_end(raw.substr(first, comma - std::min(comma, first))));
+        item.where = {"--set", line, value_at.column + static_cast<int>(first)};
+        list.items.push_back(std::move(item));
+        begin = comma + 1;
+      }
+      value = std::move(list);
     }
     if (!value) {
       if (!raw.empty() && (raw.front() == '"' || raw.front() == '\'')) {

@@ -19,7 +19,7 @@ struct NamedColor {
 };
 
 // A few names people type without looking them up; anything else takes a hex code.
-constexpr std::array<NamedColor, 9> named_colors{{
+constexpr std::array<NamedColor, 17> named_colors{{
     {"black", {0, 0, 0, 255}},
     {"white", {255, 255, 255, 255}},
     {"gray", {128, 128, 128, 255}},
@@ -27,6 +27,14 @@ constexpr std::array<NamedColor, 9> named_colors{{
     {"red", {255, 0, 0, 255}},
     {"green", {0, 128, 0, 255}},
     {"blue", {0, 0, 255, 255}},
+    {"cyan", {0, 255, 255, 255}},
+    {"magenta", {255, 0, 255, 255}},
+    {"yellow", {255, 255, 0, 255}},
+    {"orange", {255, 165, 0, 255}},
+    {"purple", {128, 0, 128, 255}},
+    {"brown", {165, 42, 42, 255}},
+    {"pink", {255, 192, 203, 255}},
+    {"navy", {0, 0, 128, 255}},
     {"transparent", {0, 0, 0, 0}},
     {"none", {0, 0, 0, 0}},
 }};
@@ -97,6 +105,18 @@ std::string_view to_string(DotShape shape) {
 
 std::string_view to_string(SvgMode mode) {
   return mode == SvgMode::circles ? "circles" : "strokes";
+}
+
+std::string_view to_string(Separation separation) {
+  switch (separation) {
+    case Separation::none:
+      return "none";
+    case Separation::cmyk:
+      return "cmyk";
+    case Separation::palette:
+      return "palette";
+  }
+  return "?";
 }
 
 }  // namespace stipple::styles

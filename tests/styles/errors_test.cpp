@@ -220,6 +220,54 @@ TEST(Errors, SetUsesItsPseudoFileTheAssignmentAndTheValueColumn) {
   expect_set_error({"name=\xff"}, Kind::out_of_range, "--set:1:6: name is not valid UTF-8");
 }
 
+// A colour style's palette: each mistake at the element that makes it, or for a check across
+// keys at the key set last.
+TEST(Errors, InkPalettesAtTheInk) {
+  expect_error({"[colors]\ninks = [\"cyan\", \"blurple\"]\n", Kind::out_of_range,
+                "t.toml:2:17: colors.inks[2]: unknown ink name \"blurple\" (a color name such as "
+                "cyan, magenta, yellow, black, red or blue, or name=#rrggbb)"});
+  expect_error({"[colors]\ninks = [\n  \"teal=#0a9396\",\n  \"rust=#12x\",\n]\n",
+                Kind::out_of_range,
+                "t.toml:4:3: colors.inks[2]: \"#12x\" is not a color (\"#rgb\", \"#rrggbb\" or a "
+                "name)"});
+  expect_error({"[colors]\nseparation = \"palette\"\ninks = []\n", Kind::out_of_range,
+                "t.toml:3:8: colors.inks is an empty palette: colors.separation = \"palette\" "
+                "needs 1 to 16 inks"});
+  expect_error({"[colors]\nseparation = \"cmyk\"\n", Kind::out_of_range,
+                "t.toml:2:14: colors.inks is an empty palette: colors.separation = \"cmyk\" "
+                "needs 1 to 16 inks"});
+  expect_error({"[colors]\nseparation = \"cmyk\"\ninks = [\"cyan\", \"black\"]\n",
+                Kind::out_of_range,
+                "t.toml:3:8: colors.separation = \"cmyk\" needs 4 inks (cyan, magenta, yellow, "
+                "black), got 2"});
+  std::string many = "[colors]\ninks = [";
+  for (int i = 0; i < 17; ++i) many += "\"i" + std::to_string(i) + "=#000\", ";
+  many += "]\n";
+  // The 17th element starts after 16 elements of 11 or 12 characters: column 9 + 10 * 11 + 6 * 12.
+  expect_error({many.c_str(), Kind::out_of_range,
+                "t.toml:2:191: colors.inks has more than 16 inks"});
+  expect_error({"[colors]\ninks = [\"red\", \"red=#f00\"]\n", Kind::out_of_range,
+                "t.toml:2:16: colors.inks[2]: two inks named \"red\""});
+  expect_error({"[colors]\ninks = [\"half=#ff000080\"]\n", Kind::out_of_range,
+                "t.toml:2:9: colors.inks[1]: an ink is opaque, got \"half=#ff000080\""});
+  expect_error({"[colors]\ninks = \"cyan\"\n", Kind::wrong_type,
+                "t.toml:2:8: colors.inks must be an array of strings, not a string"});
+  expect_error({"[colors]\ninks = [1]\n", Kind::wrong_type,
+                "t.toml:2:9: colors.inks[1] must be a string, not an integer"});
+  // --set: a TOML array or bare comma-separated text, each element at its own column.
+  expect_set_error({"colors.inks=cyan, nope"}, Kind::out_of_range,
+                   "--set:1:19: colors.inks[2]: unknown ink name \"nope\" (a color name such as "
+                   "cyan, magenta, yellow, black, red or blue, or name=#rrggbb)");
+  expect_set_error({"colors.inks=[\"cyan\", \"x=#zz\"]"}, Kind::out_of_range,
+                   "--set:1:22: colors.inks[2]: \"#zz\" is not a color (\"#rgb\", \"#rrggbb\" or a "
+                   "name)");
+  Style style;
+  apply_overrides(style, {"colors.separation=palette", "colors.inks=black,teal=#0A9396"});
+  ASSERT_EQ(style.colors.inks.size(), 2u);
+  EXPECT_EQ(style.colors.inks[1].name, "teal");
+  EXPECT_EQ(style.colors.inks[1].color, (Color{10, 147, 150, 255}));
+}
+
 TEST(Errors, NonAsciiInStringsAndCommentsIsFine) {
   // Including right after a line-ending backslash, which toml++ 3.3 alone cannot read (#190).
   const Style style = load_style_text(

@@ -8,10 +8,12 @@
 // A = 9, sifted, black dots and detected edges on white. Every default is valid, so `Style{}`
 // always passes the loader's checks.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace stipple::styles {
 
@@ -22,8 +24,8 @@ struct Color {
 };
 
 /// Parses "#rgb", "#rrggbb", "#rrggbbaa" (hex digits in either case) or a name: black, white,
-/// gray (grey), red, green, blue, transparent (alpha 0), none (alpha 0). Returns nullopt for
-/// anything else.
+/// gray (grey), red, green, blue, cyan, magenta, yellow, orange, purple, brown, pink, navy (as
+/// in CSS), transparent (alpha 0), none (alpha 0). Returns nullopt for anything else.
 std::optional<Color> parse_color(std::string_view text);
 /// "#rrggbb" (lower case), or "#rrggbbaa" when alpha is not 255. parse_color reads it back.
 std::string format_color(const Color& color);
@@ -37,6 +39,19 @@ enum class RadiusMode {
   relative,  // dots.radius is a fraction of the local spacing r(x) of the sizing field
 };
 enum class DotShape { circle, square };
+/// How a colour photo becomes inks (colors.separation): `none` stipples the gray in dots.color,
+/// as a black-and-white style does; `cmyk` separates into four inks, cyan, magenta, yellow and
+/// black, with grey-component replacement; `palette` into any 1..16 inks by least squares.
+enum class Separation { none, cmyk, palette };
+/// An ink of a colour style: its name (an SVG layer's label, a G-code file's suffix) and colour.
+struct Ink {
+  std::string name;
+  Color color;
+  friend bool operator==(const Ink&, const Ink&) = default;
+};
+/// At most this many inks (one plotter pen or printing plate each).
+inline constexpr std::size_t max_inks = 16;
+
 enum class SvgMode {
   circles,  // one filled <circle> (or square) per dot
   strokes,  // one short stroked segment per dot, no fills: what a pen plotter draws
@@ -47,6 +62,7 @@ std::string_view to_string(RadiusMode mode);
 std::string_view to_string(DotInk ink);
 std::string_view to_string(DotShape shape);
 std::string_view to_string(SvgMode mode);
+std::string_view to_string(Separation separation);
 
 // The sections [tone] [density] [dots] [edges] [paper] [page] [sampling] [svg] become the
 // structs Tone, Density, ... with one field per key, named, typed and defaulted as declared in
