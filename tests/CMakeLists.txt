@@ -30,6 +30,6 @@ function(stipple_add_gtest source)
 endfunction()
 
 # One folder per module; every one is required (a missing folder fails the configure).
-foreach(folder sampling imageio sizing renderer styles pipeline render app gallery)
+foreach(folder sampling imageio sizing renderer styles pipeline render metrics app gallery)
   add_subdirectory(${folder})
 endforeach()
