@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <system_error>
-
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "stipple/imageio/image_io.hpp"
+#include "image_file.hpp"
 
 namespace stipple::metrics {
 
@@ -23,49 +22,6 @@ constexpr int kKernelSize = 17;  // 2 ceil(4 sigma) + 1
 constexpr int kBorder = cv::BORDER_REFLECT;
 constexpr double kSeedPercentile = 0.95;
 constexpr float kNearDistance = 6.0f;
-constexpr std::uint64_t kMaxPixels = 300'000'000;
-constexpr int kMaxSide = 100'000;
-
-float clean(float v) {
-  if (std::isnan(v)) return 0.0f;
-  return std::clamp(v, 0.0f, 1.0f);  // +inf -> 1, -inf -> 0
-}
-
-double linear_to_srgb(double l) {
-  return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-}
-
-/// Turns stored pixels (rows as read, top-left first) into displayed ones.
-cv::Mat apply_exif_orientation(int orientation, const cv::Mat& stored) {
-  cv::Mat shown;
-  switch (orientation) {
-    case 2:
-      cv::flip(stored, shown, 1);
-      break;
-    case 3:
-      cv::flip(stored, shown, -1);
-      break;
-    case 4:
-      cv::flip(stored, shown, 0);
-      break;
-    case 5:
-      cv::transpose(stored, shown);
-      break;
-    case 6:
-      cv::rotate(stored, shown, cv::ROTATE_90_CLOCKWISE);
-      break;
-    case 7:
-      cv::transpose(stored, shown);
-      cv::flip(shown, shown, -1);
-      break;
-    case 8:
-      cv::rotate(stored, shown, cv::ROTATE_90_COUNTERCLOCKWISE);
-      break;
-    default:
-      return stored;
-  }
-  return shown;
-}
 
 void check_map(const DarknessMap& map, const char* subject) {
   if (map.empty()) throw ToneError(subject, "empty image");
@@ -81,91 +37,19 @@ cv::Mat view(const DarknessMap& map) {
   return cv::Mat(map.height, map.width, CV_32F, const_cast<float*>(map.values.data()));
 }
 
-/// The p-th quantile (0 <= p <= 1) of the values, interpolated linearly between the order
-/// statistics at floor and ceil of p (n - 1), as numpy.percentile's default.
-double quantile(std::vector<float> values, double p) {
-  const double position = p * double(values.size() - 1);
-  const std::size_t k = std::size_t(position);
-  const double fraction = position - double(k);
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
-  const double lo = values[k];
-  if (fraction == 0 || k + 1 >= values.size()) return lo;
-  const double hi = *std::min_element(values.begin() + std::ptrdiff_t(k) + 1, values.end());
-  return lo + fraction * (hi - lo);
-}
-
 }  // namespace
 
 DarknessMap load_darkness(const fs::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ToneError(name, "no such file");
-  if (fs::is_directory(path, ec)) throw ToneError(name, "is a folder, not an image");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw ToneError(name, "cannot read: " + ec.message());
-  if (size == 0) throw ToneError(name, "empty file");
-
-  // imageio keeps the decoders' own messages off stderr: the error below is the one line.
-  std::string why;
-  auto in = imageio::open_image(path, why);
-  if (!in) throw ToneError(name, why);
-  const imageio::ImageHeader& spec = in->header();
-  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
-    throw ToneError(name, "image has no pixels");
-  if (spec.depth > 1) throw ToneError(name, "volume images are not supported");
-  if (spec.width > kMaxSide || spec.height > kMaxSide ||
-      std::uint64_t(spec.width) * std::uint64_t(spec.height) > kMaxPixels) {
-    throw ToneError(name, "image of " + std::to_string(spec.width) + " x " +
-                              std::to_string(spec.height) + " pixels exceeds the limit of " +
-                              std::to_string(kMaxPixels / 1'000'000) + " megapixels");
-  }
-  if (spec.channels > 64) throw ToneError(name, "too many channels");
-
-  const int w = spec.width, h = spec.height, nc = spec.channels;
-  const int alpha = spec.alpha;
-  const bool straight_alpha = spec.straight_alpha;
-  const bool linear = spec.linear;
-  const bool rgb = nc >= 3 && alpha != 1 && alpha != 2;
-  auto encoded = [linear](float v) {
-    const double c = clean(v);
-    return linear ? linear_to_srgb(c) : c;
-  };
-
-  cv::Mat darkness(h, w, CV_32F);
-  auto convert_rows = [&](const std::vector<float>& buffer, int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* p = buffer.data() + std::size_t(y - y0) * std::size_t(w) * nc;
-      float* out = darkness.ptr<float>(y);
-      for (int x = 0; x < w; ++x, p += nc) {
-        double gray = rgb ? 0.299 * encoded(p[0]) + 0.587 * encoded(p[1]) + 0.114 * encoded(p[2])
-                          : encoded(p[0]);
-        if (alpha >= 0) {
-          const double a = clean(p[alpha]);
-          gray = straight_alpha ? gray * a + (1 - a) : std::min(1.0, gray + (1 - a));
+  const cv::Mat shown = detail::read_image(
+      path, 1, [](const detail::StoredPixels& format, const float* p, int width, float* out) {
+        for (int x = 0; x < width; ++x, p += format.channels) {
+          double gray = format.rgb ? 0.299 * format.encoded(p[0]) + 0.587 * format.encoded(p[1]) +
+                                         0.114 * format.encoded(p[2])
+                                   : format.encoded(p[0]);
+          if (format.alpha >= 0) gray = format.over_white(gray, format.alpha_of(p));
+          out[x] = float(1.0 - gray);
         }
-        out[x] = float(1.0 - gray);
-      }
-    }
-  };
-  auto fail = [&](const std::string& what) {
-    const std::string reason = in->error();
-    throw ToneError(name, what + (reason.empty() ? "" : " (" + reason + ")"));
-  };
-  if (spec.tiled) {
-    std::vector<float> buffer(std::size_t(w) * h * nc);
-    if (!in->read_all(buffer.data())) fail("truncated or corrupt image data");
-    convert_rows(buffer, 0, h);
-  } else {
-    // Strips of rows keep the float copy of a large image small.
-    const int strip = std::max(1, std::min(h, int(4'000'000 / (std::size_t(w) * nc) + 1)));
-    std::vector<float> buffer(std::size_t(w) * strip * nc);
-    for (int y0 = 0; y0 < h; y0 += strip) {
-      const int y1 = std::min(h, y0 + strip);
-      if (!in->read_rows(y0, y1, buffer.data())) fail("truncated or corrupt image data");
-      convert_rows(buffer, y0, y1);
-    }
-  }
-  const cv::Mat shown = apply_exif_orientation(spec.orientation, darkness);
+      });
 
   DarknessMap map;
   map.width = shown.cols;
@@ -200,7 +84,7 @@ ToneFigures tone_metric(const DarknessMap& photo, const DarknessMap& render) {
   cv::magnitude(gx, gy, magnitude);
   const float* m = magnitude.ptr<float>(0);
   const std::size_t n = std::size_t(w) * std::size_t(h);
-  const double threshold = quantile(std::vector<float>(m, m + n), kSeedPercentile);
+  const double threshold = detail::quantile(std::vector<float>(m, m + n), kSeedPercentile);
 
   // distanceTransform measures the distance to the nearest zero pixel: the seeds are the zeros.
   cv::Mat not_seed(h, w, CV_8U);
