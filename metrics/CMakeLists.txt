@@ -1,6 +1,6 @@
-# stipple::metrics — how faithfully a render reproduces its photo's tone (issue 15). Files come
-# through stipple::imageio; OpenCV (blur, Sobel, resize, distance transform) stays PRIVATE, so
-# nothing that includes our headers sees its types.
+# stipple::metrics — how faithfully a render reproduces its photo's tone (issue 15) and colours
+# (issue 16). Files come through stipple::imageio; OpenCV (blur, Sobel, resize, distance
+# transform, the CIELAB blur) stays PRIVATE, so nothing that includes our headers sees its types.
 find_package(OpenCV REQUIRED core imgproc)
 file(GLOB metrics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(stipple_metrics STATIC ${metrics_sources})
