@@ -14,7 +14,7 @@ namespace stipple::renderer {
 
 namespace fs = std::filesystem;
 
-void write_outputs(const Drawing& drawing, const Page& page, const SvgOptions& svg,
+void write_outputs(const Drawing& drawing, const Page& page, const OutputOptions& options,
                    std::span<const fs::path> outputs, std::size_t threads) {
   std::vector<OutputFormat> formats;
   formats.reserve(outputs.size());
@@ -27,6 +27,7 @@ void write_outputs(const Drawing& drawing, const Page& page, const SvgOptions& s
       case OutputFormat::raster:
         return 1;
       case OutputFormat::svg:
+      case OutputFormat::gcode:
         return 2;
     }
     return 3;
@@ -42,9 +43,13 @@ void write_outputs(const Drawing& drawing, const Page& page, const SvgOptions& s
     for (std::size_t k; (k = next++) < outputs.size();) {
       const std::size_t i = by_cost[k];
       try {
-        write_atomically(outputs[i], [&](const fs::path& temporary) {
-          write_drawing(drawing, page, temporary, formats[i], svg);
-        });
+        if (formats[i] == OutputFormat::gcode) {
+          write_gcode(drawing, page, outputs[i], options.gcode);  // atomic by itself
+        } else {
+          write_atomically(outputs[i], [&](const fs::path& temporary) {
+            write_drawing(drawing, page, temporary, formats[i], options.svg);
+          });
+        }
       } catch (...) {
         failures[i] = std::current_exception();
       }

@@ -6,6 +6,7 @@
 #include "pdf.hpp"
 #include "png.hpp"
 #include "raster.hpp"
+#include "writer_common.hpp"
 
 #include <cairo.h>
 
@@ -20,38 +21,14 @@
 #include <memory>
 #include <numbers>
 #include <span>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 namespace stipple::renderer {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr double kMmPerInch = 25.4;
-constexpr double kPointsPerMm = 72.0 / kMmPerInch;
-constexpr std::size_t kDotsPerPath = 2000;
-
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
-// The dots grouped by ink: inks[k] draws dots[order[begin[k]] .. order[begin[k + 1] - 1]],
-// each group in the drawing's order. Every writer draws ink 0 first, so later inks cover
-// earlier ones in the same way in every format.
-struct InkGroups {
-  std::vector<Ink> inks;
-  std::vector<std::size_t> order;
-  std::vector<std::size_t> begin;  // inks.size() + 1 entries
-
-  std::span<const std::size_t> dots_of(std::size_t ink) const {
-    return std::span(order).subspan(begin[ink], begin[ink + 1] - begin[ink]);
-  }
-};
+namespace detail {
 
 InkGroups group_by_ink(const Drawing& drawing, const Page& page) {
   InkGroups g;
@@ -66,20 +43,58 @@ InkGroups group_by_ink(const Drawing& drawing, const Page& page) {
   return g;
 }
 
-bool is_gray(const Color& c) {
-  return c.r == c.g && c.g == c.b;
+namespace {
+
+// The code point of the UTF-8 sequence at s[i] (i advanced past it); U+FFFD and one byte
+// for a byte that does not start a valid, shortest-form sequence.
+char32_t next_code_point(std::string_view s, std::size_t& i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  const int length = c < 0x80           ? 1
+                     : (c >> 5) == 0x6  ? 2
+                     : (c >> 4) == 0xE  ? 3
+                     : (c >> 3) == 0x1E ? 4
+                                        : 0;
+  if (length == 0 || i + std::size_t(length) > s.size()) {
+    ++i;
+    return length == 1 ? c : 0xFFFD;
+  }
+  char32_t cp = length == 1 ? c : c & (0x7F >> length);
+  for (int k = 1; k < length; ++k) {
+    const unsigned char b = static_cast<unsigned char>(s[i + std::size_t(k)]);
+    if ((b >> 6) != 0x2) {
+      ++i;
+      return 0xFFFD;
+    }
+    cp = cp << 6 | (b & 0x3F);
+  }
+  static constexpr char32_t kShortest[5] = {0, 0, 0x80, 0x800, 0x10000};
+  if (cp < kShortest[length] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+    ++i;
+    return 0xFFFD;
+  }
+  i += std::size_t(length);
+  return cp;
 }
 
-std::uint8_t to_byte(double v) {
-  return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255));
-}
+}  // namespace
 
-// The metadata as one TOML document (`"key" = value`), for formats with a single free-text
-// field: multi-line values become literal '''strings''' so a TOML preset reads as itself.
-std::string metadata_toml(const Drawing& drawing) {
-  auto basic = [](std::string_view s) {
+std::string metadata_toml(const Drawing& drawing, bool ascii) {
+  auto basic = [ascii](std::string_view s) {
     std::string out = "\"";
-    for (const unsigned char c : s) {
+    for (std::size_t i = 0; i < s.size();) {
+      const unsigned char c = static_cast<unsigned char>(s[i]);
+      if (ascii && c >= 0x80) {
+        const char32_t cp = next_code_point(s, i);
+        char buf[16];
+        if (cp > 0xFFFF) {
+          std::snprintf(buf, sizeof buf, "\\U%08x", unsigned(cp));
+        } else {
+          std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(cp));
+        }
+        out += buf;
+        continue;
+      }
+      ++i;
       if (c == '"' || c == '\\') {
         out += '\\';
         out += char(c);
@@ -99,8 +114,8 @@ std::string metadata_toml(const Drawing& drawing) {
   for (const auto& [key, value] : drawing.metadata) {
     out += basic(key);
     out += " = ";
-    const bool controls = std::any_of(value.begin(), value.end(), [](unsigned char c) {
-      return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7F;
+    const bool controls = std::any_of(value.begin(), value.end(), [ascii](unsigned char c) {
+      return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7F || (ascii && c >= 0x80);
     });
     if (value.find('\n') != std::string::npos && !controls &&
         value.find("'''") == std::string::npos && value.back() != '\'') {
@@ -111,6 +126,33 @@ std::string metadata_toml(const Drawing& drawing) {
     out += '\n';
   }
   return out;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::group_by_ink;
+using detail::InkGroups;
+using detail::metadata_toml;
+
+constexpr double kMmPerInch = 25.4;
+constexpr double kPointsPerMm = 72.0 / kMmPerInch;
+constexpr std::size_t kDotsPerPath = 2000;
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+bool is_gray(const Color& c) {
+  return c.r == c.g && c.g == c.b;
+}
+
+std::uint8_t to_byte(double v) {
+  return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255));
 }
 
 void check_cairo(cairo_status_t status, const char* what) {
@@ -186,8 +228,8 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
       });
     } else {
       const Color& ink = groups.inks[k].color;
-      const std::uint32_t src = 0xFF000000u | cairo_byte(ink.r) << 16 | cairo_byte(ink.g) << 8 |
-                                cairo_byte(ink.b);
+      const std::uint32_t src =
+          0xFF000000u | cairo_byte(ink.r) << 16 | cairo_byte(ink.g) << 8 | cairo_byte(ink.b);
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
         auto* p = reinterpret_cast<std::uint32_t*>(canvas.data + y * canvas.stride) + x;
@@ -236,13 +278,14 @@ int dot_supersample(const Drawing& drawing, double scale) {
 void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing& drawing,
                     const Placement& pl, double px_per_mm, const InkGroups& groups) {
   const Canvas page{cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface),
-                    cairo_image_surface_get_width(surface),
-                    cairo_image_surface_get_height(surface), coverage_only ? 1 : 4};
+                    cairo_image_surface_get_width(surface), cairo_image_surface_get_height(surface),
+                    coverage_only ? 1 : 4};
   const double scale = px_per_mm * pl.scale_mm;
   const double ox = px_per_mm * pl.offset_x_mm, oy = px_per_mm * pl.offset_y_mm;
   const int n = dot_supersample(drawing, scale);
   if (n == 1) {
-    draw_dots(page, drawing, groups, scale, ox, oy, [&](std::size_t k) { return groups.dots_of(k); });
+    draw_dots(page, drawing, groups, scale, ox, oy,
+              [&](std::size_t k) { return groups.dots_of(k); });
     cairo_surface_mark_dirty(surface);
     return;
   }
@@ -275,12 +318,13 @@ void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing&
       unsigned char* out = band.data() + std::ptrdiff_t(y) * n * sub_stride;
       for (int x = 0; x < page.width; ++x)
         for (int i = 0; i < n; ++i)
-          std::memcpy(out + (std::ptrdiff_t(x) * n + i) * page.bytes, in + std::ptrdiff_t(x) * page.bytes,
-                      std::size_t(page.bytes));
+          std::memcpy(out + (std::ptrdiff_t(x) * n + i) * page.bytes,
+                      in + std::ptrdiff_t(x) * page.bytes, std::size_t(page.bytes));
       for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
     }
-    draw_dots(sub, drawing, groups, scale * n, ox * n, (oy - y0) * n,
-              [&](std::size_t k) { return std::span<const std::size_t>(listed[std::size_t(b)][k]); });
+    draw_dots(sub, drawing, groups, scale * n, ox * n, (oy - y0) * n, [&](std::size_t k) {
+      return std::span<const std::size_t>(listed[std::size_t(b)][k]);
+    });
     for (int y = 0; y < rows; ++y) {
       unsigned char* out = page.data + std::ptrdiff_t(y0 + y) * page.stride;
       const unsigned char* in = band.data() + std::ptrdiff_t(y) * n * sub_stride;
@@ -318,7 +362,8 @@ using PixelBuffer = std::unique_ptr<unsigned char[], FreeDeleter>;
 PixelBuffer page_buffer(std::size_t bytes) {
   const std::size_t size = (bytes + huge_page_bytes - 1) / huge_page_bytes * huge_page_bytes;
   PixelBuffer p(static_cast<unsigned char*>(std::aligned_alloc(huge_page_bytes, size)));
-  if (!p) throw RenderError("not enough memory for a raster of " + std::to_string(bytes) + " bytes");
+  if (!p)
+    throw RenderError("not enough memory for a raster of " + std::to_string(bytes) + " bytes");
   advise_huge_pages(p.get(), size);  // whole huge pages: aligned, and size rounded up to them
   return p;
 }
@@ -466,7 +511,8 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
   // First, so that a key can never replace one of the writer's settings.
   raster.attributes.assign(drawing.metadata.begin(), drawing.metadata.end());
   // Formats other than PNG drop unknown names; TIFF, JPEG, ... keep an ImageDescription.
-  if (!drawing.metadata.empty()) raster.attributes.emplace_back("ImageDescription", metadata_toml(drawing));
+  if (!drawing.metadata.empty())
+    raster.attributes.emplace_back("ImageDescription", metadata_toml(drawing));
   std::string error;
   if (!imageio::write_image(file, raster, error)) throw RenderError(error);
 }
@@ -814,11 +860,12 @@ OutputFormat output_format(const fs::path& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".svg") return OutputFormat::svg;
   if (ext == ".pdf") return OutputFormat::pdf;
+  if (ext == ".gcode") return OutputFormat::gcode;
   for (const char* raster : {".png", ".tif", ".tiff", ".jpg", ".jpeg", ".bmp", ".webp", ".tga"}) {
     if (ext == raster) return OutputFormat::raster;
   }
   throw RenderError(path.string() + ": unknown output format '" + ext +
-                    "' (use .png, .tif, .jpg, .bmp, .webp, .tga, .svg or .pdf)");
+                    "' (use .png, .tif, .jpg, .bmp, .webp, .tga, .svg, .pdf or .gcode)");
 }
 
 RasterSize raster_size(const Page& page) {
@@ -829,7 +876,7 @@ RasterSize raster_size(const Page& page) {
 }
 
 void write_drawing(const Drawing& drawing, const Page& page, const fs::path& file,
-                   OutputFormat format, const SvgOptions& svg) {
+                   OutputFormat format, const SvgOptions& svg, const GcodeOptions& gcode) {
   validate(drawing, page);
   switch (format) {
     case OutputFormat::raster:
@@ -842,6 +889,9 @@ void write_drawing(const Drawing& drawing, const Page& page, const fs::path& fil
       break;
     case OutputFormat::pdf:
       write_pdf(drawing, page, file);
+      break;
+    case OutputFormat::gcode:
+      write_gcode(drawing, page, file, gcode);
       break;
   }
 }

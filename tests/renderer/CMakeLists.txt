@@ -7,3 +7,5 @@ target_include_directories(renderer_raster_test PRIVATE ${CMAKE_SOURCE_DIR}/rend
 # The PDF writer's pieces (renderer/src/pdf.hpp), internal too.
 stipple_add_gtest(pdf_test.cpp LIBS stipple::renderer)
 target_include_directories(renderer_pdf_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)
+# The G-code writer (renderer/src/gcode.cpp), parsed back.
+stipple_add_gtest(gcode_test.cpp LIBS stipple::renderer)

@@ -6,14 +6,15 @@
 #include <string>
 
 #include "stipple/renderer/drawing.hpp"
+#include "stipple/renderer/gcode.hpp"
 
 namespace stipple::renderer {
 
-enum class OutputFormat { raster, svg, pdf };
+enum class OutputFormat { raster, svg, pdf, gcode };
 
-/// .svg, .pdf, or a raster format OpenImageIO writes in 8 bits (.png, .tif/.tiff, .jpg/.jpeg,
-/// .bmp, .webp, .tga). Case-insensitive. Throws RenderError "PATH: unknown output format ..."
-/// otherwise.
+/// .svg, .pdf, .gcode, or a raster format OpenImageIO writes in 8 bits (.png, .tif/.tiff,
+/// .jpg/.jpeg, .bmp, .webp, .tga). Case-insensitive. Throws RenderError "PATH: unknown output
+/// format ..." otherwise.
 OutputFormat output_format(const std::filesystem::path& path);
 
 /// Raster outputs are refused (RenderError) above this many pixels.
@@ -45,10 +46,12 @@ RasterSize raster_size(const Page& page);
 ///    <rect> fills; strokes mode: one <path> per dot, a horizontal segment centered on it of
 ///    length max(0, 2 radius - pen width), round caps, no fills; a layer "edges" of <polyline>;
 ///  - PDF: the physical page size, vector dots filled in paths of at most 2000 dots, no
-///    background on a transparent paper, the metadata as TOML in the Subject entry.
+///    background on a transparent paper, the metadata as TOML in the Subject entry;
+///  - G-code: write_gcode (gcode.hpp) with `gcode`, which writes its files (several with
+///    GcodeOptions::per_ink_files, named from `file`) atomically itself.
 /// Throws RenderError on any failure, including validate()'s and a pen width outside
 /// (0, 100] mm for SVG (the caller removes the partial file).
 void write_drawing(const Drawing& drawing, const Page& page, const std::filesystem::path& file,
-                   OutputFormat format, const SvgOptions& svg = {});
+                   OutputFormat format, const SvgOptions& svg = {}, const GcodeOptions& gcode = {});
 
 }  // namespace stipple::renderer
