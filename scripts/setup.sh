@@ -12,7 +12,7 @@ packages=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   # Real consumers of the outputs used by the end-to-end tests.
-  packages+=(chromium poppler-utils)
+  packages+=(chromium poppler-utils inkscape)
 fi
 
 missing=()

@@ -9,3 +9,5 @@ stipple_add_gtest(pdf_test.cpp LIBS stipple::renderer)
 target_include_directories(renderer_pdf_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)
 # The G-code writer (renderer/src/gcode.cpp), parsed back.
 stipple_add_gtest(gcode_test.cpp LIBS stipple::renderer)
+# Inkscape reads the per-ink layers of the SVG (skipped without inkscape).
+stipple_add_gtest(inkscape_test.cpp LIBS stipple::renderer)
