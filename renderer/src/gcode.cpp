@@ -185,7 +185,15 @@ class Program {
         out_ += std::to_string(s.dots.size()) + " dots\n";
       }
     }
-    if (pauses && sections.size() > 1) out_ += "; M0 pauses for a pen change between colors\n";
+    // Said only when there is one: the same test as run()'s.
+    const Section* previous = nullptr;
+    bool changes = false;
+    for (const Section& s : sections) {
+      if (!s.edges && s.dots.empty() && pauses) continue;
+      changes = changes || (previous && !(previous->color == s.color));
+      previous = &s;
+    }
+    if (pauses && changes) out_ += "; M0 pauses for a pen change between colors\n";
     if (!drawing_.metadata.empty()) {
       out_ += "; metadata (TOML):\n";
       const std::string toml = detail::metadata_toml(drawing_, /*ascii=*/true);

@@ -314,6 +314,7 @@ TEST(Gcode, OneInkAndEdgesOfTheSameColorNeedNoPause) {
   EXPECT_TRUE(p.errors.empty()) << p.errors.front();
   ASSERT_EQ(p.sessions.size(), 1u);
   ASSERT_EQ(p.sessions[0].size(), f.drawing.dots.size() + f.drawing.strokes.size());
+  for (const std::string& line : p.header) EXPECT_EQ(line.find("M0"), std::string::npos) << line;
 }
 
 TEST(Gcode, OriginConventions) {
@@ -363,6 +364,7 @@ TEST(Gcode, HeaderRecordsTheMetadataInAscii) {
   EXPECT_NE(header.find("; \"stipple:input\" = \"\\u00c4rger.jpg\"\n"), std::string::npos)
       << header;
   EXPECT_NE(header.find("origin lower-left"), std::string::npos);
+  EXPECT_NE(header.find("; M0 pauses for a pen change"), std::string::npos);
   // The M0 comment cannot be cut short by the ink's parentheses.
   ASSERT_FALSE(p.pauses.empty());
   EXPECT_NE(p.pauses[0].find("(change pen: bl?u?e #0000ff)"), std::string::npos) << p.pauses[0];
