@@ -22,11 +22,15 @@ double linear_to_srgb(double l) {
   return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
 }
 
-void apply_exif_orientation(int orientation, int& width, int& height, std::vector<float>& values) {
+namespace {
+
+// apply_exif_orientation for `channels` values per pixel.
+void orient(int orientation, int channels, int& width, int& height, std::vector<float>& values) {
   if (orientation <= 1 || orientation > 8) return;
   const int w = width, h = height;
   const bool swap = orientation >= 5;
   const int ow = swap ? h : w, oh = swap ? w : h;
+  const std::size_t nc = std::size_t(channels);
   std::vector<float> out(values.size());
   for (int y = 0; y < oh; ++y) {
     for (int x = 0; x < ow; ++x) {
@@ -60,12 +64,19 @@ void apply_exif_orientation(int orientation, int& width, int& height, std::vecto
           sy = x;
           break;
       }
-      out[std::size_t(y) * ow + x] = values[std::size_t(sy) * w + sx];
+      const float* from = values.data() + (std::size_t(sy) * w + sx) * nc;
+      std::copy(from, from + nc, out.data() + (std::size_t(y) * ow + x) * nc);
     }
   }
   values.swap(out);
   width = ow;
   height = oh;
+}
+
+}  // namespace
+
+void apply_exif_orientation(int orientation, int& width, int& height, std::vector<float>& values) {
+  orient(orientation, 1, width, height, values);
 }
 
 namespace {
@@ -87,11 +98,9 @@ float clean(float v) {
   return std::clamp(v, 0.0f, 1.0f);  // +inf -> 1, -inf -> 0
 }
 
-}  // namespace
-
-GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
-                          const ImageLimits& limits) {
-  check_tone(tone);
+// Opens `path` and checks its header against `limits`: the ImageErrors every loader gives.
+std::unique_ptr<imageio::ImageReader> open_checked(const fs::path& path,
+                                                   const ImageLimits& limits) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ImageError(path, "no such file");
   if (fs::is_directory(path, ec)) throw ImageError(path, "is a folder, not an image");
@@ -113,12 +122,52 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
                                std::to_string(limits.max_pixels / 1'000'000) + " megapixels");
   }
   if (spec.channels > 64) throw ImageError(path, "too many channels");
+  return in;
+}
 
+// Whether the file's pixels are colour (3 channels before any extra ones) or gray.
+int color_channels_of(const imageio::ImageHeader& spec) {
+  return (spec.channels >= 3 && spec.alpha != 1 && spec.alpha != 2) ? 3 : 1;
+}
+
+// Feeds every row to convert(buf, y0, y1), buf holding rows y0 <= y < y1 as the reader gives
+// them; throws ImageError on a read error.
+template <class Convert>
+void read_all_rows(imageio::ImageReader& in, const fs::path& path, Convert&& convert) {
+  const imageio::ImageHeader& spec = in.header();
+  const int w = spec.width, h = spec.height, nc = spec.channels;
+  auto fail = [&](const std::string& what) {
+    const std::string reason = in.error();
+    throw ImageError(path, what + (reason.empty() ? "" : " (" + reason + ")"));
+  };
+  if (spec.tiled) {
+    std::vector<float> buf(std::size_t(w) * h * nc);
+    if (!in.read_all(buf.data())) fail("truncated or corrupt image data");
+    convert(buf, 0, h);
+  } else {
+    // Strips of rows keep the float copy of a large photo small.
+    const int strip = std::max(1, std::min(h, int(4'000'000 / (std::size_t(w) * nc) + 1)));
+    std::vector<float> buf(std::size_t(w) * strip * nc);
+    for (int y0 = 0; y0 < h; y0 += strip) {
+      const int y1 = std::min(h, y0 + strip);
+      if (!in.read_rows(y0, y1, buf.data())) fail("truncated or corrupt image data");
+      convert(buf, y0, y1);
+    }
+  }
+}
+
+}  // namespace
+
+GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
+                          const ImageLimits& limits) {
+  check_tone(tone);
+  auto in = open_checked(path, limits);
+  const imageio::ImageHeader& spec = in->header();
   const int nc = spec.channels;
   const int alpha = spec.alpha;
   const bool straight_alpha = spec.straight_alpha;
   const bool linear = spec.linear;
-  const int color_channels = (nc >= 3 && alpha != 1 && alpha != 2) ? 3 : 1;
+  const int color_channels = color_channels_of(spec);
   // An 8-bit file gives the floats k / 255; their decodings are looked up (the same numbers,
   // without a pow per channel). Other values are decoded as they come.
   struct SrgbTable {
@@ -190,24 +239,7 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
       }
     }
   };
-  auto fail = [&](const std::string& what) {
-    const std::string reason = in->error();
-    throw ImageError(path, what + (reason.empty() ? "" : " (" + reason + ")"));
-  };
-  if (spec.tiled) {
-    std::vector<float> buf(std::size_t(w) * h * nc);
-    if (!in->read_all(buf.data())) fail("truncated or corrupt image data");
-    convert_rows(buf, 0, h);
-  } else {
-    // Strips of rows keep the float copy of a large photo small.
-    const int strip = std::max(1, std::min(h, int(4'000'000 / (std::size_t(w) * nc) + 1)));
-    std::vector<float> buf(std::size_t(w) * strip * nc);
-    for (int y0 = 0; y0 < h; y0 += strip) {
-      const int y1 = std::min(h, y0 + strip);
-      if (!in->read_rows(y0, y1, buf.data())) fail("truncated or corrupt image data");
-      convert_rows(buf, y0, y1);
-    }
-  }
+  read_all_rows(*in, path, convert_rows);
   const int orientation = spec.orientation;
   in.reset();
 
@@ -225,6 +257,52 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
   image.height = h;
   image.values = std::move(gray);
   apply_exif_orientation(orientation, image.width, image.height, image.values);
+  return image;
+}
+
+RgbImage load_rgb_image(const fs::path& path, const std::array<double, 3>& paper,
+                        const ImageLimits& limits) {
+  for (double c : paper) {
+    if (!std::isfinite(c) || c < 0 || c > 1) throw InvalidArgument("paper color must be in [0, 1]");
+  }
+  auto in = open_checked(path, limits);
+  const imageio::ImageHeader& spec = in->header();
+  const int nc = spec.channels;
+  const int alpha = spec.alpha;
+  const bool straight_alpha = spec.straight_alpha;
+  const bool linear = spec.linear;
+  const int color_channels = color_channels_of(spec);
+  const int w = spec.width, h = spec.height;
+  std::vector<float> rgb(std::size_t(w) * h * 3);
+  // As load_gray_image's encoded luma: linear files are encoded first, then alpha is
+  // composited over the paper in encoded values (the mixing model of the separation).
+  auto convert_rows = [&](const std::vector<float>& buf, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* row = buf.data() + std::size_t(y - y0) * w * nc;
+      float* out = rgb.data() + std::size_t(y) * w * 3;
+      for (int x = 0; x < w; ++x) {
+        const float* p = row + std::size_t(x) * nc;
+        for (int c = 0; c < 3; ++c) {
+          double v = clean(p[color_channels == 3 ? c : 0]);
+          if (linear) v = linear_to_srgb(v);
+          if (alpha >= 0) {
+            const double a = clean(p[alpha]);
+            v = straight_alpha ? v * a + paper[c] * (1 - a) : std::min(1.0, v + paper[c] * (1 - a));
+          }
+          out[std::size_t(x) * 3 + c] = float(std::clamp(v, 0.0, 1.0));
+        }
+      }
+    }
+  };
+  read_all_rows(*in, path, convert_rows);
+  const int orientation = spec.orientation;
+  in.reset();
+
+  RgbImage image;
+  image.width = w;
+  image.height = h;
+  image.values = std::move(rgb);
+  orient(orientation, 3, image.width, image.height, image.values);
   return image;
 }
 

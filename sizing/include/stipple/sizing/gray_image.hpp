@@ -1,7 +1,7 @@
 #pragma once
 // Photos in, gray values out: every format OpenImageIO reads (PNG by libpng in-process, with
 // the same values), oriented, composited over the paper, decoded to linear luminance and put
-// through optional levels, gamma and invert.
+// through optional levels, gamma and invert; or colour values out, sRGB-encoded.
 
 #include <array>
 #include <cstddef>
@@ -66,6 +66,29 @@ class ImageError : public std::runtime_error {
 /// stipple::InvalidArgument for tone options outside their documented ranges.
 GrayImage load_gray_image(const std::filesystem::path& path, const ToneOptions& tone = {},
                           const ImageLimits& limits = {});
+
+/// Colour values, sRGB-encoded, row-major with 3 floats (R, G, B) per pixel:
+/// `values[(y * width + x) * 3 + c]`, each in [0, 1]. Oriented as GrayImage.
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;
+
+  const float* at(int x, int y) const {
+    return values.data() + (std::size_t(y) * std::size_t(width) + x) * 3;
+  }
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
+/// Reads the first subimage of `path` as sRGB-encoded RGB, with load_gray_image's EXIF
+/// orientation, limits and ImageErrors. Gray files give R = G = B; files that declare linear
+/// values are encoded with the sRGB transfer function; alpha is composited over `paper`
+/// (sRGB-encoded, each in [0, 1]) in encoded values, as the separation mixes inks; NaN and
+/// infinite values count as 0 and 1. Throws stipple::InvalidArgument for a paper colour
+/// outside [0, 1].
+RgbImage load_rgb_image(const std::filesystem::path& path,
+                        const std::array<double, 3>& paper = {1.0, 1.0, 1.0},
+                        const ImageLimits& limits = {});
 
 /// Applies an EXIF orientation (1..8, as the TIFF/EXIF tag) to row-major values of a
 /// width x height image, in place; width and height are swapped for 5..8. Exposed for tests.
