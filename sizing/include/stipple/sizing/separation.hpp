@@ -39,8 +39,9 @@ enum class SeparationModel {
   /// replacement). With ideal inks over white (R = 1 - c_C - c_K, G = 1 - c_M - c_K,
   /// B = 1 - c_Y - c_K) that is c_K = K_min + gcr (K_max - K_min), K_max = 1 - max(R, G, B),
   /// K_min = max(0, 1 - (R + G + B) / 2) (the least black for which sum c_k <= 1). Colours
-  /// without an exact solution, and inks that leave c_K undetermined, take the palette
-  /// solution.
+  /// without an exact solution (out of gamut: the least-squares projection), and inks that
+  /// leave c_K undetermined or span less than the colour space with the paper, take the
+  /// palette solution.
   cmyk,
   /// 1 to 16 inks of any colours: the coverages minimizing
   ///   |paper + sum_k c_k (ink_k - paper) - color|^2 + 1e-6 sum_k (c_k + c_k^2)
