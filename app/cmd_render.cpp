@@ -230,11 +230,11 @@ int run_render(RenderArgs& args) {
   }
   // One writer a core (--threads); renderer::OutputError maps to exit_output in main.
   renderer::write_outputs(
-      result.drawing, result.page, result.svg, outputs,
+      result.drawing, result.page, result.outputs(), outputs,
       std::max<std::size_t>(
           1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   progress.update(double(args.outputs.size()) / double(args.outputs.size() + 1));
-  if (!args.points.empty()) write_points_file(args.points, result.samples);
+  if (!args.points.empty()) write_points_file(args.points, result.samples, result.sample_inks);
   result.times.write =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   progress.finish();
@@ -252,6 +252,15 @@ int run_render(RenderArgs& args) {
                                       : "not sifted",
                 result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
                 style.name.c_str(), total);
+    if (!result.sample_inks.empty()) {  // a colour style: each ink, and how much inks overlap
+      std::string inks;
+      for (std::size_t k = 0; k < result.drawing.inks.size(); ++k) {
+        inks += (k ? ", " : "") + result.drawing.inks[k].name + " " +
+                std::to_string(k < result.overlap.dots.size() ? result.overlap.dots[k] : 0);
+      }
+      std::printf("inks: %s; %.0f%% of the dots overlap another ink's\n", inks.c_str(),
+                  100.0 * result.overlap.fraction());
+    }
     if (args.verbose) {
       const pipeline::StageTimes& t = result.times;
       std::printf(

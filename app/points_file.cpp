@@ -14,13 +14,15 @@ namespace stipple::app {
 
 namespace fs = std::filesystem;
 
-void write_points_file(const fs::path& path, std::span<const Sample> samples) {
+void write_points_file(const fs::path& path, std::span<const Sample> samples,
+                       std::span<const std::uint16_t> inks) {
   renderer::write_atomically(path, [&](const fs::path& temporary) {
     std::FILE* file = std::fopen(temporary.c_str(), "wb");
     if (!file) throw renderer::OutputError(path, "cannot open for writing");
     std::string buffer;
     buffer.reserve(1 << 16);
-    buffer += "x,y,r\n";
+    const bool with_inks = !inks.empty();
+    buffer += with_inks ? "x,y,r,ink\n" : "x,y,r\n";
     char number[32];
     auto append = [&](double v, char end) {
       auto [ptr, ec] = std::to_chars(number, number + sizeof number, v);
@@ -28,10 +30,12 @@ void write_points_file(const fs::path& path, std::span<const Sample> samples) {
       buffer += end;
     };
     bool ok = true;
-    for (const Sample& s : samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Sample& s = samples[i];
       append(s.x, ',');
       append(s.y, ',');
-      append(s.r, '\n');
+      append(s.r, with_inks ? ',' : '\n');
+      if (with_inks) buffer += std::to_string(inks[i]) + '\n';
       if (buffer.size() > (1 << 16) - 100) {
         ok = ok && std::fwrite(buffer.data(), 1, buffer.size(), file) == buffer.size();
         buffer.clear();

@@ -2,6 +2,7 @@
 // The points file: CSV with the header `x,y,r`, one sample a line, origin top-left, numbers in
 // the shortest form that reads back to the same double.
 
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <vector>
@@ -11,7 +12,10 @@
 namespace stipple::app {
 
 /// Writes atomically (stipple/renderer/atomic_output.hpp); throws renderer::OutputError.
-void write_points_file(const std::filesystem::path& path, std::span<const Sample> samples);
+/// With `inks` (a colour render: one per sample) the header is `x,y,r,ink` and each line ends
+/// with its sample's ink index; each ink's samples are then a maximal sample of their own.
+void write_points_file(const std::filesystem::path& path, std::span<const Sample> samples,
+                       std::span<const std::uint16_t> inks = {});
 
 /// Reads and validates: header `x,y,r`, three finite numbers a line, r > 0, and, when `domain`
 /// is given, every point inside the closed domain. Blank lines are skipped. Throws

@@ -54,7 +54,7 @@ Render render(const fs::path& photo, const std::vector<fs::path>& outputs,
   r.result = pipeline::render_photo(photo, settings);
   const auto write_start = std::chrono::steady_clock::now();
   renderer::write_outputs(
-      r.result.drawing, r.result.page, r.result.svg, outputs,
+      r.result.drawing, r.result.page, r.result.outputs(), outputs,
       std::max<std::size_t>(
           1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   const auto end = std::chrono::steady_clock::now();

@@ -15,12 +15,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tbb/global_control.h>
 
+#include "stipple/metrics/color_metric.hpp"
 #include "stipple/metrics/tone_metric.hpp"
 #include "stipple/pipeline/render_photo.hpp"
 #include "stipple/pipeline/style_settings.hpp"
@@ -36,18 +39,30 @@ constexpr double kMaxMae = 0.040;
 constexpr double kMaxBias = 0.015;
 constexpr double kMaxNearToElsewhere = 1.25;
 
+// Issue 16's colour targets, `cmyk` preset: mean DE2000 <= 6 and at most 10% of the dots over
+// another ink's, on the colour photos it names.
+constexpr double kMaxDeltaE = 6.0;
+constexpr double kMaxOverlap = 0.10;
+constexpr const char* kColorPhotos[] = {"astronaut.png", "chelsea.png", "coffee.png", "rocket.jpg"};
+
+/// Renders `photo` with `style_name` at 300 dpi on its default page to the PNG `render`.
+pipeline::RenderResult render_png(const fs::path& photo, const fs::path& render,
+                                  std::string_view style_name) {
+  styles::Style style = styles::load_style(style_name);
+  styles::apply_overrides(style, {"page.dpi=300"});  // --dpi 300
+  const pipeline::RenderSettings settings = pipeline::settings_from_style(style);
+  pipeline::RenderResult result = pipeline::render_photo(photo, settings, {});
+  renderer::write_outputs(
+      result.drawing, result.page, result.outputs(), std::vector<fs::path>{render},
+      std::max<std::size_t>(
+          1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+  return result;
+}
+
 /// Renders `photo` with the default preset at 300 dpi on its default page to the PNG
 /// `render`; returns the number of dots drawn.
 std::size_t render_png(const fs::path& photo, const fs::path& render) {
-  styles::Style style = styles::load_style(styles::default_style_name);
-  styles::apply_overrides(style, {"page.dpi=300"});  // --dpi 300
-  const pipeline::RenderSettings settings = pipeline::settings_from_style(style);
-  const pipeline::RenderResult result = pipeline::render_photo(photo, settings, {});
-  renderer::write_outputs(
-      result.drawing, result.page, result.svg, std::vector<fs::path>{render},
-      std::max<std::size_t>(
-          1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-  return result.drawing.dots.size();
+  return render_png(photo, render, styles::default_style_name).drawing.dots.size();
 }
 
 bool is_photo(const fs::path& path) {
@@ -124,6 +139,39 @@ int main(int argc, char** argv) {
       "%zu, near <= %.2f x elsewhere: %d of %zu\n",
       passed, n, kMaxMae, mae_passed, n, kMaxBias, bias_passed, n, kMaxNearToElsewhere, halo_passed,
       n);
+
+  // The colour twin: the cmyk preset's mean DE2000 (metrics/color_metric.hpp), its lightness
+  // through the tone metric, and how many dots lie over another ink's.
+  std::printf(
+      "\ncolour, cmyk preset, default page, 300 dpi; targets: mean DE2000 <= %.1f, overlap <= "
+      "%.0f%%, and the tone targets on the lightness\n",
+      kMaxDeltaE, 100 * kMaxOverlap);
+  std::printf("%-14s %7s %7s %7s %7s %7s %7s %7s  %-4s %-4s %-4s %6s\n", "photo", "dots", "dE00",
+              "p95", "overlap", "MAE", "bias", "ratio", "dE", "ovl", "tone", "s");
+  int color_passed = 0;
+  for (const char* name : kColorPhotos) {
+    const fs::path photo = photos / name;
+    const fs::path render = folder / (photo.stem().string() + "-cmyk.png");
+    const auto start = std::chrono::steady_clock::now();
+    const pipeline::RenderResult result = render_png(photo, render, "cmyk");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const metrics::ColorFigures c = metrics::color_error(photo, render);
+    const metrics::ToneFigures t =
+        metrics::tone_metric(metrics::load_darkness(photo), metrics::load_darkness(render));
+    const double ratio = t.mae_near_edges / t.mae_elsewhere;
+    const double overlap = result.overlap.fraction();
+    const bool de_ok = c.mean_delta_e <= kMaxDeltaE, overlap_ok = overlap <= kMaxOverlap;
+    const bool tone_ok =
+        t.mae <= kMaxMae && std::abs(t.bias) <= kMaxBias && !(ratio > kMaxNearToElsewhere);
+    color_passed += de_ok && overlap_ok && tone_ok;
+    std::printf("%-14s %7zu %7.2f %7.2f %6.1f%% %7.4f %+7.4f %7.2f  %-4s %-4s %-4s %6.2f\n", name,
+                result.drawing.dots.size(), c.mean_delta_e, c.p95_delta_e, 100 * overlap, t.mae,
+                t.bias, ratio, verdict(de_ok), verdict(overlap_ok), verdict(tone_ok), seconds);
+    std::fflush(stdout);
+  }
+  std::printf("%d of %zu colour photos meet all three targets\n", color_passed,
+              std::size(kColorPhotos));
   if (keep.empty()) {
     std::error_code ec;
     fs::remove_all(folder, ec);

@@ -43,13 +43,23 @@ double rmin_pixels(const RenderSettings& s, int image_width, int image_height,
   return spacing * std::max(1.0, double(long_side) / s.resolution);
 }
 
+sizing::RgbImage load_photo_rgb(const std::filesystem::path& photo, const RenderSettings& s) {
+  return sizing::load_rgb_image(photo, tone_options(s.style).paper);
+}
+
+GridSizing encoded_sizing_field(const sizing::GrayImage& encoded, const RenderSettings& s,
+                                double rmin) {
+  const styles::Style& style = s.style;
+  return sizing::stippling_sizing_field(encoded, rmin, style.tone.contrast, style.tone.max_slope,
+                                        style.density.detail, style.density.finest);
+}
+
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& s, double rmin) {
   const double contrast = s.style.tone.contrast, max_slope = s.style.tone.max_slope;
   const double detail = s.style.density.detail, finest = s.style.density.finest;
   // Ink per cell: the field only spaces the samples, by the gray the eye sees (encoded), and
   // the dots take the tone from the photo itself.
-  if (ink_per_cell(s.style))
-    return sizing::stippling_sizing_field(encoded_gray(gray), rmin, contrast, max_slope, detail, finest);
+  if (ink_per_cell(s.style)) return encoded_sizing_field(encoded_gray(gray), s, rmin);
   const double density = s.style.sampling.sift ? kSiftedDensity : kMpsDensity;
   // The coverage target is 1 - the sRGB-encoded gray (the photo's pixel values, as
   // halftoning conventionally maps them; dot gain in print darkens like the encoding does).

@@ -55,10 +55,65 @@ class StageReporter {
   std::string_view stage_;
 };
 
+// A maximal sample of `field`, sifted when the style says so: the "sampling" and "sifting"
+// stages, their times added to result.times and the MPS's count to result.sampled.
+std::vector<Sample> sample_and_sift(const GridSizing& field, std::uint64_t seed, bool sift_on,
+                                    StageReporter& progress, RenderResult& result,
+                                    Stopwatch& clock) {
+  progress.stage("sampling");
+  MpsOptions mps;
+  mps.seed = seed;
+  mps.progress = progress.callback();
+  std::vector<Sample> samples = maximal_poisson_disk_sample(field, mps);
+  result.sampled += samples.size();
+  result.times.sample += clock.lap();
+  if (sift_on) {
+    progress.stage("sifting");
+    SiftOptions options;
+    options.seed = seed;
+    options.progress = progress.callback();
+    samples = sift(samples, field, options);
+    result.times.sift += clock.lap();
+  }
+  return samples;
+}
+
+// Dots that ink `samples` with `darkness` (ink_dots), as the drawing's dots of ink `ink`.
+void add_ink_dots(renderer::Drawing& drawing, std::span<const Sample> samples,
+                  const sizing::DarknessMap& darkness, std::size_t ink) {
+  for (const sizing::InkDot& d : sizing::ink_dots(samples, darkness)) {
+    // ink_dots gives a disk's radius; a square of the same area has half-side r sqrt(pi) / 2.
+    const double radius = drawing.shape == renderer::DotShape::square
+                              ? d.radius * std::sqrt(std::numbers::pi) / 2
+                              : d.radius;
+    drawing.dots.push_back({d.x, d.y, radius, std::uint16_t(ink)});
+  }
+}
+
 // The stages after loading. `clock` started before the photo was read: the load time
 // includes the page.
-RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
-                         StageReporter& progress, Stopwatch& clock) {
+// The seed of ink k's sample and sifting: the style's seed through SplitMix64 with k, so that
+// inks are independent and each is reproducible.
+std::uint64_t ink_seed(std::uint64_t seed, std::size_t k) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (k + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Ink k's coverage as the encoded gray its sizing field reads: 1 - c.
+sizing::GrayImage coverage_gray(const std::vector<float>& coverage, int width, int height) {
+  sizing::GrayImage g;
+  g.width = width;
+  g.height = height;
+  g.values.resize(coverage.size());
+  for (std::size_t i = 0; i < coverage.size(); ++i)
+    g.values[i] = std::clamp(1.0f - coverage[i], 0.0f, 1.0f);
+  return g;
+}
+
+RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* rgb,
+                         const RenderSettings& s, StageReporter& progress, Stopwatch& clock) {
   const styles::Style& style = s.style;
   const double stroke_width_per_rmin = stroke_scale(style);
   RenderResult result;
@@ -84,27 +139,37 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
     edges = std::async(std::launch::async,
                        [&gray, detector] { return sizing::detect_edges(gray, detector); });
   }
-  const GridSizing field = photo_sizing_field(gray, s, rmin);
-  result.times.field = clock.lap();
-
-  const double estimate = estimate_sample_count(field);
-  if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
-
-  progress.stage("sampling");
-  MpsOptions mps;
-  mps.seed = style.sampling.seed;
-  mps.progress = progress.callback();
-  result.samples = maximal_poisson_disk_sample(field, mps);
-  result.sampled = result.samples.size();
-  result.times.sample = clock.lap();
-
-  if (style.sampling.sift) {
-    progress.stage("sifting");
-    SiftOptions options;
-    options.seed = style.sampling.seed;
-    options.progress = progress.callback();
-    result.samples = sift(result.samples, field, options);
-    result.times.sift = clock.lap();
+  // A colour style: one coverage map per ink (sizing/separation.hpp), and per ink its own
+  // field, sample and sifting, with its own seed.
+  std::vector<std::vector<float>> coverage;
+  if (rgb) {
+    const std::vector<sizing::SeparationInk> inks = separation_inks(style);
+    coverage = sizing::separate(*rgb, inks, to_rgb(style.paper.color), separation_options(style));
+    // The inks' samples are independent, so their dots overlap: each covers enough to show
+    // its share under the later inks.
+    sizing::cover_for_overlap(coverage);
+    std::vector<GridSizing> fields;
+    double estimate = 0;
+    for (const auto& c : coverage) {
+      fields.push_back(encoded_sizing_field(coverage_gray(c, gray.width, gray.height), s, rmin));
+      estimate += estimate_sample_count(fields.back());
+    }
+    result.times.field = clock.lap();
+    if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      std::vector<Sample> samples =
+          sample_and_sift(fields[k], ink_seed(style.sampling.seed, k), style.sampling.sift,
+                          progress, result, clock);
+      result.sample_inks.insert(result.sample_inks.end(), samples.size(), std::uint16_t(k));
+      result.samples.insert(result.samples.end(), samples.begin(), samples.end());
+    }
+  } else {
+    const GridSizing field = photo_sizing_field(gray, s, rmin);
+    result.times.field = clock.lap();
+    const double estimate = estimate_sample_count(field);
+    if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
+    result.samples = sample_and_sift(field, style.sampling.seed, style.sampling.sift, progress,
+                                     result, clock);
   }
 
   renderer::Drawing& drawing = result.drawing;
@@ -119,7 +184,26 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
   drawing.inks = {renderer::Ink{"dots", to_color(style.dots.color)}};
   drawing.metadata = s.metadata;
   drawing.dots.reserve(result.samples.size());
-  if (ink_per_cell(style)) {
+  if (rgb) {
+    progress.stage("inking");
+    drawing.inks.clear();
+    for (const styles::Ink& ink : style.colors.inks)
+      drawing.inks.push_back({ink.name, to_color(ink.color)});
+    std::size_t begin = 0;
+    for (std::size_t k = 0; k < coverage.size(); ++k) {
+      // Each ink prints its own coverage, less what the strokes already print.
+      sizing::DarknessMap darkness{gray.width, gray.height, std::move(coverage[k])};
+      sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
+      const std::size_t end =
+          std::size_t(std::find_if(result.sample_inks.begin() + std::ptrdiff_t(begin),
+                                   result.sample_inks.end(),
+                                   [k](std::uint16_t i) { return i != k; }) -
+                      result.sample_inks.begin());
+      add_ink_dots(drawing, std::span(result.samples).subspan(begin, end - begin), darkness, k);
+      begin = end;
+    }
+    result.overlap = ink_overlap(drawing);
+  } else if (ink_per_cell(style)) {
     progress.stage("inking");
     // The darkness the dots print: the photo's, less what the strokes already print.
     const sizing::GrayImage encoded = encoded_gray(gray);
@@ -128,13 +212,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
     for (std::size_t i = 0; i < darkness.values.size(); ++i)
       darkness.values[i] = std::clamp(1.0f - encoded.values[i], 0.0f, 1.0f);
     sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
-    for (const sizing::InkDot& d : sizing::ink_dots(result.samples, darkness)) {
-      // ink_dots gives a disk's radius; a square of the same area has half-side r sqrt(pi) / 2.
-      const double radius = drawing.shape == renderer::DotShape::square
-                                ? d.radius * std::sqrt(std::numbers::pi) / 2
-                                : d.radius;
-      drawing.dots.push_back({d.x, d.y, radius});
-    }
+    add_ink_dots(drawing, result.samples, darkness, 0);
   } else {
     const double scale = dot_scale(style), size_by_tone = style.dots.size_by_tone;
     const bool relative = dot_radius_relative(style);
@@ -154,6 +232,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const RenderSettings& s,
   result.svg.mode = svg_mode(style);
   result.svg.pen_width_mm = pen_scale(style) * rmin * mm_per_pixel;
   result.svg.layer_per_ink = style.svg.layer_per_color;
+  result.gcode = gcode_options(style, result.svg.pen_width_mm);
   result.times.edges = clock.lap();
   progress.update(1.0);
   return result;
@@ -168,7 +247,11 @@ RenderResult render_photo(const std::filesystem::path& photo, const RenderSettin
   StageReporter reporter(progress);
   reporter.stage("loading");
   const sizing::GrayImage gray = load_photo(photo, s);
-  return render_gray(gray, s, reporter, clock);
+  if (colored(s.style)) {
+    const sizing::RgbImage rgb = load_photo_rgb(photo, s);
+    return render_gray(gray, &rgb, s, reporter, clock);
+  }
+  return render_gray(gray, nullptr, s, reporter, clock);
 }
 
 RenderResult render_photo(const sizing::GrayImage& gray, const RenderSettings& s,
@@ -177,7 +260,8 @@ RenderResult render_photo(const sizing::GrayImage& gray, const RenderSettings& s
   Stopwatch clock;
   StageReporter reporter(progress);
   reporter.stage("loading");
-  return render_gray(gray, s, reporter, clock);
+  // Gray values alone have no colours to separate: a colour style stipples them in one ink.
+  return render_gray(gray, nullptr, s, reporter, clock);
 }
 
 }  // namespace stipple::pipeline

@@ -489,4 +489,23 @@ std::vector<std::vector<float>> separate(const RgbImage& image, std::span<const 
   return maps;
 }
 
+void cover_for_overlap(std::vector<std::vector<float>>& coverage) {
+  if (coverage.empty()) return;
+  const std::size_t n = coverage.front().size();
+  for (const auto& map : coverage)
+    if (map.size() != n) throw InvalidArgument("cover_for_overlap: maps of different sizes");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        double later = 0;  // the share the later inks show
+                        for (std::size_t k = coverage.size(); k-- > 0;) {
+                          const double c = std::clamp(double(coverage[k][i]), 0.0, 1.0);
+                          const double free = 1.0 - later;
+                          coverage[k][i] = float(free > 1e-9 ? std::min(1.0, c / free) : 0.0);
+                          later = std::min(1.0, later + c);
+                        }
+                      }
+                    });
+}
+
 }  // namespace stipple::sizing

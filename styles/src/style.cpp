@@ -107,6 +107,10 @@ std::string_view to_string(SvgMode mode) {
   return mode == SvgMode::circles ? "circles" : "strokes";
 }
 
+std::string_view to_string(GcodeOrigin origin) {
+  return origin == GcodeOrigin::lower_left ? "lower_left" : "upper_left";
+}
+
 std::string_view to_string(Separation separation) {
   switch (separation) {
     case Separation::none:

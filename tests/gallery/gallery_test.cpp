@@ -44,12 +44,15 @@ std::vector<std::string> bundled_styles() {
 }
 
 // Headless Chromium with a fixed 1400 x 1400 CSS px window at one device pixel per CSS px, so
-// the rectangles a page script reports are the screenshot's pixel coordinates.
+// the rectangles a page script reports are the screenshot's pixel coordinates. No scrollbars:
+// the report the script appends makes a sheet of many presets taller than the window, and a
+// scrollbar appearing then would narrow the grid after the boxes were measured.
 std::string chromium(const fs::path& profile, const std::string& action, const fs::path& page) {
   return run_command(
              "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
              "--no-first-run --disable-background-networking --disable-component-update "
              "--disable-sync --allow-file-access-from-files --virtual-time-budget=10000 "
+             "--hide-scrollbars "
              "--window-size=1400,1400 --force-device-scale-factor=1 --user-data-dir=" +
              q(profile) + " " + action + " " + q("file://" + page.string()) + " 2>/dev/null")
       .output;

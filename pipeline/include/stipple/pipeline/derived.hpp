@@ -18,9 +18,14 @@
 //   gradient (s = 0.5 gives the detector's default 0.92).
 // - Colors' alpha is ignored except paper alpha 0, which leaves the background transparent.
 
+#include <array>
+#include <vector>
+
 #include "stipple/renderer/drawing.hpp"
+#include "stipple/renderer/gcode.hpp"
 #include "stipple/sizing/edges.hpp"
 #include "stipple/sizing/gray_image.hpp"
+#include "stipple/sizing/separation.hpp"
 #include "stipple/styles/style.hpp"
 
 namespace stipple::pipeline {
@@ -28,6 +33,33 @@ namespace stipple::pipeline {
 /// A style color (8-bit sRGB) as the renderer's, each channel in [0, 1]; alpha is dropped.
 inline renderer::Color to_color(const styles::Color& c) {
   return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
+}
+
+// --- colour
+
+/// A colour style: the photo is separated into colors.inks (sizing/separation.hpp), each ink
+/// sampled on its own and inked per cell (whatever dots.ink says).
+inline bool colored(const styles::Style& s) {
+  return s.colors.separation != styles::Separation::none;
+}
+
+/// A style color as sRGB-encoded channels in [0, 1].
+inline std::array<double, 3> to_rgb(const styles::Color& c) {
+  return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
+}
+
+inline std::vector<sizing::SeparationInk> separation_inks(const styles::Style& s) {
+  std::vector<sizing::SeparationInk> inks;
+  for (const styles::Ink& ink : s.colors.inks) inks.push_back({ink.name, to_rgb(ink.color)});
+  return inks;
+}
+
+inline sizing::SeparationOptions separation_options(const styles::Style& s) {
+  sizing::SeparationOptions o;
+  o.model = s.colors.separation == styles::Separation::cmyk ? sizing::SeparationModel::cmyk
+                                                            : sizing::SeparationModel::palette;
+  o.gcr = s.colors.gcr;
+  return o;
 }
 
 // --- gray values and sizing field
@@ -113,6 +145,22 @@ inline bool transparent_paper(const styles::Style& s) {
 /// SVG pen width / rmin, strokes mode.
 inline double pen_scale(const styles::Style& s) {
   return s.svg.pen_width / s.density.spacing;
+}
+
+/// The [gcode] keys as the writer's options; the pen is svg.pen_width, in mm.
+inline renderer::GcodeOptions gcode_options(const styles::Style& s, double pen_width_mm) {
+  renderer::GcodeOptions o;
+  o.pen_up = s.gcode.pen_up;
+  o.pen_down = s.gcode.pen_down;
+  o.travel_feed_mm_min = s.gcode.travel_feed;
+  o.draw_feed_mm_min = s.gcode.draw_feed;
+  o.pen_down_dwell_s = s.gcode.pen_down_dwell;
+  o.pen_up_dwell_s = s.gcode.pen_up_dwell;
+  o.origin = s.gcode.origin == styles::GcodeOrigin::lower_left ? renderer::GcodeOrigin::lower_left
+                                                               : renderer::GcodeOrigin::upper_left;
+  o.pen_width_mm = pen_width_mm;
+  o.per_ink_files = s.gcode.per_ink_files;
+  return o;
 }
 
 inline renderer::SvgDotMode svg_mode(const styles::Style& s) {

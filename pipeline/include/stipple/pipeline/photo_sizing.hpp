@@ -9,6 +9,7 @@
 #include "stipple/renderer/drawing.hpp"
 #include "stipple/sampling/sizing_field.hpp"
 #include "stipple/sizing/gray_image.hpp"
+#include "stipple/sizing/separation.hpp"
 
 namespace stipple::pipeline {
 
@@ -16,6 +17,10 @@ namespace stipple::pipeline {
 /// tone_options(settings.style) (derived.hpp). Throws sizing::ImageError for a file that is not a
 /// readable image, and InvalidArgument for tone options out of range.
 sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSettings& settings);
+
+/// A colour style's photo: sizing::load_rgb_image, sRGB-encoded, transparent pixels over the
+/// paper colour, oriented and limited as load_photo. Throws as load_photo.
+sizing::RgbImage load_photo_rgb(const std::filesystem::path& photo, const RenderSettings& settings);
 
 /// rmin in input pixels: settings.rmin when it is > 0, else density.spacing in its unit
 /// (sampling cells of max(1, long side / resolution) pixels, or mm on `page`).
@@ -34,6 +39,11 @@ sizing::GrayImage encoded_gray(const sizing::GrayImage& gray);
 /// count. Throws InvalidArgument for an empty image or rmin not finite and > 0.
 GridSizing photo_sizing_field(const sizing::GrayImage& gray, const RenderSettings& settings,
                               double rmin);
+
+/// The field of ink per cell: r = rmin (1 + tone.contrast g^2) over `encoded` (the gray a
+/// viewer sees, or 1 - an ink's coverage), with density.detail and tone.max_slope.
+GridSizing encoded_sizing_field(const sizing::GrayImage& encoded, const RenderSettings& settings,
+                                double rmin);
 
 /// The same from a file, through the same steps as render_photo: validate(settings),
 /// load_photo, make_page, rmin_pixels, then the field. Throws SettingsError,

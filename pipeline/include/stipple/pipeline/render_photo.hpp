@@ -3,13 +3,17 @@
 // one Drawing on one Page, from which every output is written (renderer/outputs.hpp).
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string_view>
 #include <vector>
 
+#include "stipple/pipeline/ink_overlap.hpp"
 #include "stipple/pipeline/render_settings.hpp"
 #include "stipple/renderer/drawing.hpp"
+#include "stipple/renderer/gcode.hpp"
+#include "stipple/renderer/outputs.hpp"
 #include "stipple/sampling/types.hpp"
 #include "stipple/sizing/gray_image.hpp"
 
@@ -30,10 +34,16 @@ struct RenderResult {
   int image_width = 0, image_height = 0;  // the oriented photo, pixels
   double rmin = 0;                        // input pixels
   std::vector<Sample> samples;            // final dots' centers and disk radii, input pixels
-  std::size_t sampled = 0;                // points of the MPS before sifting
+  std::size_t sampled = 0;                // points of the MPS before sifting (all inks)
+  /// A colour style: the ink of each of `samples` (each ink's samples together, in ink
+  /// order: each ink's own maximal, sifted sample); empty for one ink.
+  std::vector<std::uint16_t> sample_inks;
+  InkOverlap overlap;  // a colour style's dots: how many overlap another ink's
   renderer::Drawing drawing;              // in plotting order when svg.optimize_travel
   renderer::Page page;
   renderer::SvgOptions svg;  // pen width resolved to mm
+  renderer::GcodeOptions gcode;  // the style's [gcode], the pen svg.pen_width_mm
+  renderer::OutputOptions outputs() const { return {svg, gcode}; }
   StageTimes times;
 };
 

@@ -86,4 +86,14 @@ std::vector<double> separate_color(std::array<double, 3> color, std::span<const 
 std::array<double, 3> mix_inks(std::span<const double> coverage,
                                std::span<const SeparationInk> inks, std::array<double, 3> paper);
 
+/// The area each ink's dots must cover so that the separation's shares show although the inks'
+/// dots overlap. Each ink is sampled on its own, so its dots fall independently of the other
+/// inks'; drawn opaque, in ink order (later inks over earlier ones), ink k then shows where it
+/// lies and no later ink does: a_k (1 - a_{k+1}) ... (1 - a_n) on average. With the later inks
+/// showing sum_{j>k} c_j of the area (by induction), the share c_k shows when
+///   a_k = c_k / (1 - sum_{j>k} c_j),
+/// in [0, 1] since sum_k c_k <= 1 (a_k = 1 where the later inks already show all the rest;
+/// 0/0 is 0). The last ink keeps its share. In place, per pixel; maps as separate gives them.
+void cover_for_overlap(std::vector<std::vector<float>>& coverage);
+
 }  // namespace stipple::sizing

@@ -52,6 +52,9 @@ struct Ink {
 /// At most this many inks (one plotter pen or printing plate each).
 inline constexpr std::size_t max_inks = 16;
 
+/// Where a G-code file's (0, 0) lies on the page.
+enum class GcodeOrigin { lower_left, upper_left };
+
 enum class SvgMode {
   circles,  // one filled <circle> (or square) per dot
   strokes,  // one short stroked segment per dot, no fills: what a pen plotter draws
@@ -63,6 +66,7 @@ std::string_view to_string(DotInk ink);
 std::string_view to_string(DotShape shape);
 std::string_view to_string(SvgMode mode);
 std::string_view to_string(Separation separation);
+std::string_view to_string(GcodeOrigin origin);
 
 // The sections [tone] [density] [dots] [edges] [paper] [page] [sampling] [svg] become the
 // structs Tone, Density, ... with one field per key, named, typed and defaulted as declared in
