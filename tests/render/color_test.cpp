@@ -67,7 +67,7 @@ TEST_F(Color, EveryInksSampleIsConflictFreeAndMaximal) {
   const double w = image.spec().width, h = image.spec().height;
   const std::vector<std::pair<std::string, std::vector<std::string>>> styles = {
       {"cmyk", {"cyan", "magenta", "yellow", "black"}},
-      {"riso", {"pink", "blue", "yellow"}},
+      {"riso", {"pink", "blue", "yellow", "black"}},
       {"pens", {"black", "blue", "red", "yellow"}}};
   for (const auto& [style, names] : styles) {
     const int inks = int(names.size());
