@@ -59,7 +59,8 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
-std::vector<Sample> read_points_file(const fs::path& path, const Domain* domain) {
+std::vector<Sample> read_points_file(const fs::path& path, const Domain* domain,
+                                     std::vector<std::uint16_t>* inks) {
   const std::string name = path.string();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw CommandError(exit_input, name + ": no such file");
@@ -73,7 +74,8 @@ std::vector<Sample> read_points_file(const fs::path& path, const Domain* domain)
 
   std::string line;
   std::size_t line_number = 0;
-  bool header_seen = false;
+  bool header_seen = false, with_inks = false;
+  if (inks) inks->clear();
   std::vector<Sample> samples;
   while (std::getline(in, line)) {
     ++line_number;
@@ -87,18 +89,29 @@ std::vector<Sample> read_points_file(const fs::path& path, const Domain* domain)
       for (char c : text) {
         if (c != ' ' && c != '\t') header += c;
       }
-      if (header != "x,y,r") fail(line_number, "expected the header 'x,y,r'");
+      with_inks = header == "x,y,r,ink";
+      if (with_inks && !inks) {
+        fail(line_number,
+             "a colour render's points (x,y,r,ink): each ink is a sample of its own; "
+             "stipple check checks each");
+      }
+      if (header != "x,y,r" && !with_inks) fail(line_number, "expected the header 'x,y,r'");
       header_seen = true;
       continue;
     }
-    double values[3];
+    const std::size_t columns = with_inks ? 4 : 3;
+    const char* names = with_inks ? "x,y,r,ink" : "x,y,r";
+    double values[4];
     std::size_t column = 0;
     std::size_t start = 0;
     while (true) {
       const std::size_t comma = text.find(',', start);
       const std::string_view field =
           trim(text.substr(start, comma == std::string_view::npos ? comma : comma - start));
-      if (column == 3) fail(line_number, "expected 3 columns (x,y,r), found more");
+      if (column == columns) {
+        fail(line_number, "expected " + std::to_string(columns) + " columns (" + names +
+                              "), found more");
+      }
       double v = 0;
       auto [ptr, err] = std::from_chars(field.data(), field.data() + field.size(), v);
       if (field.empty() || err != std::errc() || ptr != field.data() + field.size()) {
@@ -112,8 +125,16 @@ std::vector<Sample> read_points_file(const fs::path& path, const Domain* domain)
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }
-    if (column != 3) {
-      fail(line_number, "expected 3 columns (x,y,r), found " + std::to_string(column));
+    if (column != columns) {
+      fail(line_number, "expected " + std::to_string(columns) + " columns (" + names +
+                            "), found " + std::to_string(column));
+    }
+    if (with_inks) {
+      const double ink = values[3];
+      if (!(ink >= 0 && ink < 65536 && ink == std::floor(ink))) {
+        fail(line_number, "the ink must be an index in [0, 65535]");
+      }
+      inks->push_back(static_cast<std::uint16_t>(ink));
     }
     const Sample s{values[0], values[1], values[2]};
     if (!(s.r > 0)) fail(line_number, "radius must be positive");

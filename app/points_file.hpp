@@ -19,8 +19,11 @@ void write_points_file(const std::filesystem::path& path, std::span<const Sample
 
 /// Reads and validates: header `x,y,r`, three finite numbers a line, r > 0, and, when `domain`
 /// is given, every point inside the closed domain. Blank lines are skipped. Throws
-/// CommandError(exit_input, "FILE:LINE: problem") on the first bad line.
+/// CommandError(exit_input, "FILE:LINE: problem") on the first bad line. With `inks`, a colour
+/// render's file (header `x,y,r,ink`, the ink an integer index) is read too, its inks stored
+/// there (cleared first; left empty for a plain file); without, such a file is refused.
 std::vector<Sample> read_points_file(const std::filesystem::path& path,
-                                     const Domain* domain = nullptr);
+                                     const Domain* domain = nullptr,
+                                     std::vector<std::uint16_t>* inks = nullptr);
 
 }  // namespace stipple::app

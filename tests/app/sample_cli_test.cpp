@@ -173,7 +173,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadPoints{"not_a_number", "x,y,r\n1,abc,1\n", ":2: column 2 is not a number"},
         BadPoints{"nan", "x,y,r\n1,nan,1\n", ":2: column 2 is not finite"},
         BadPoints{"negative_radius", "x,y,r\n1,1,-1\n", ":2: radius must be positive"},
-        BadPoints{"outside", "x,y,r\n1,1,1\n11,1,1\n", ":3: point (11, 1) lies outside"}),
+        BadPoints{"outside", "x,y,r\n1,1,1\n11,1,1\n", ":3: point (11, 1) lies outside"},
+        BadPoints{"ink_not_an_index", "x,y,r,ink\n1,1,1,0\n2,2,1,1.5\n",
+                  ":3: the ink must be an index in [0, 65535]"},
+        BadPoints{"ink_missing", "x,y,r,ink\n1,1,1\n", ":2: expected 4 columns (x,y,r,ink)"}),
     [](const auto& param_info) { return param_info.param.name; });
 
 TEST(CheckCli, MissingFile) {

@@ -86,6 +86,12 @@ TEST_F(Color, EveryInksSampleIsConflictFreeAndMaximal) {
       EXPECT_TRUE(coverage.covered()) << coverage.uncovered << " uncovered vertices";
       for (const auto& p : samples) ASSERT_TRUE(p.x >= 0 && p.x <= w && p.y >= 0 && p.y <= h);
     }
+    // stipple check reads the same file and checks each ink on its own.
+    const auto check = run_stipple("check " + q(dir / "c.csv") + " --width " +
+                                   std::to_string(int(w)) + " --height " + std::to_string(int(h)));
+    EXPECT_EQ(check.exit_code, 0) << check.output;
+    EXPECT_NE(check.output.find("inks: " + std::to_string(inks) + "\n"), std::string::npos);
+    EXPECT_EQ(count(check.output, "_valid: yes\n"), std::size_t(inks)) << check.output;
     // One Inkscape layer per ink, labelled with the ink's name (and one for the edges).
     const std::string svg = read_file(dir / "c.svg");
     EXPECT_EQ(count(svg, "id=\"ink"), std::size_t(inks));
