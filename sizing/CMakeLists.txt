@@ -7,5 +7,5 @@ add_library(stipple_sizing STATIC ${sizing_sources})
 add_library(stipple::sizing ALIAS stipple_sizing)
 target_include_directories(stipple_sizing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(stipple_sizing SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(stipple_sizing PUBLIC stipple::sampling
-                                     PRIVATE stipple::imageio ${OpenCV_LIBS} TBB::tbb stipple_warnings)
+target_link_libraries(stipple_sizing PUBLIC stipple::sampling stipple::imageio
+                                     PRIVATE ${OpenCV_LIBS} TBB::tbb stipple_warnings)

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -158,6 +160,31 @@ std::unique_ptr<ImageReader> open_image(const fs::path& path, std::string& error
     }
   }
   return open_image_with_openimageio(path, error);
+}
+
+std::unique_ptr<ImageReader> open_checked_image(const fs::path& path, const ImageLimits& limits,
+                                                std::string& problem) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return problem = "no such file", nullptr;
+  if (fs::is_directory(path, ec)) return problem = "is a folder, not an image", nullptr;
+  const auto size = fs::file_size(path, ec);
+  if (ec) return problem = "cannot read: " + ec.message(), nullptr;
+  if (size == 0) return problem = "empty file", nullptr;
+  auto in = open_image(path, problem);
+  if (!in) return nullptr;
+  const ImageHeader& spec = in->header();
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
+    return problem = "image has no pixels", nullptr;
+  if (spec.depth > 1) return problem = "volume images are not supported", nullptr;
+  if (spec.width > limits.max_side || spec.height > limits.max_side ||
+      std::uint64_t(spec.width) * std::uint64_t(spec.height) > limits.max_pixels) {
+    problem = "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+              " pixels exceeds the limit of " + std::to_string(limits.max_pixels / 1'000'000) +
+              " megapixels";
+    return nullptr;
+  }
+  if (spec.channels > 64) return problem = "too many channels", nullptr;
+  return in;
 }
 
 bool write_image(const fs::path& path, const RasterFile& raster, std::string& error) {

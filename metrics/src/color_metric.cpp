@@ -18,11 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The tone metric's blur (tone_metric.cpp), so that L* here and darkness there are smoothed
-// alike.
-constexpr double kSigma = 2.0;
-constexpr int kKernelSize = 17;  // 2 ceil(4 sigma) + 1
-constexpr int kBorder = cv::BORDER_REFLECT;
 constexpr double kPercentile = 0.95;
 
 // The D65 white of CIELAB; the rows of the matrix in srgb_to_lab sum to it.
@@ -88,12 +83,6 @@ cv::Mat to_lab(const cv::Mat& rgb) {
     }
   }
   return lab;
-}
-
-cv::Mat blurred(const cv::Mat& lab) {
-  cv::Mat out;
-  cv::GaussianBlur(lab, out, cv::Size(kKernelSize, kKernelSize), kSigma, kSigma, kBorder);
-  return out;
 }
 
 RgbMap to_map(const cv::Mat& rgb) {
@@ -185,14 +174,11 @@ ColorFigures color_error(const RgbMap& photo, const RgbMap& render) {
   check_map(photo, "photo");
   check_map(render, "render");
   const int w = photo.width, h = photo.height;
-  cv::Mat render_rgb = cleaned(render);
-  if (render.width != w || render.height != h) {
-    cv::Mat resized;
-    cv::resize(render_rgb, resized, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-    render_rgb = resized;
-  }
-  const cv::Mat photo_lab = blurred(to_lab(cleaned(photo)));
-  const cv::Mat render_lab = blurred(to_lab(render_rgb));
+  // The tone metric's steps (image_file.hpp), so that L* here and darkness there are resized
+  // and smoothed alike.
+  const cv::Mat render_rgb = detail::at_size(cleaned(render), w, h);
+  const cv::Mat photo_lab = detail::blurred(to_lab(cleaned(photo)));
+  const cv::Mat render_lab = detail::blurred(to_lab(render_rgb));
 
   const std::size_t n = std::size_t(w) * std::size_t(h);
   std::vector<float> delta_e;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "stipple/imageio/image_io.hpp"
 #include "stipple/metrics/tone_metric.hpp"
@@ -16,9 +17,6 @@ namespace stipple::metrics::detail {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr std::uint64_t kMaxPixels = 300'000'000;
-constexpr int kMaxSide = 100'000;
 
 double linear_to_srgb(double l) {
   return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
@@ -78,28 +76,11 @@ double StoredPixels::over_white(double c, double a) const {
 
 cv::Mat read_image(const fs::path& path, int out_channels, const ConvertRow& convert) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ToneError(name, "no such file");
-  if (fs::is_directory(path, ec)) throw ToneError(name, "is a folder, not an image");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw ToneError(name, "cannot read: " + ec.message());
-  if (size == 0) throw ToneError(name, "empty file");
-
   // imageio keeps the decoders' own messages off stderr: the error below is the one line.
   std::string why;
-  auto in = imageio::open_image(path, why);
+  auto in = imageio::open_checked_image(path, {}, why);
   if (!in) throw ToneError(name, why);
   const imageio::ImageHeader& spec = in->header();
-  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
-    throw ToneError(name, "image has no pixels");
-  if (spec.depth > 1) throw ToneError(name, "volume images are not supported");
-  if (spec.width > kMaxSide || spec.height > kMaxSide ||
-      std::uint64_t(spec.width) * std::uint64_t(spec.height) > kMaxPixels) {
-    throw ToneError(name, "image of " + std::to_string(spec.width) + " x " +
-                              std::to_string(spec.height) + " pixels exceeds the limit of " +
-                              std::to_string(kMaxPixels / 1'000'000) + " megapixels");
-  }
-  if (spec.channels > 64) throw ToneError(name, "too many channels");
 
   const int w = spec.width, h = spec.height, nc = spec.channels;
   StoredPixels format;
@@ -135,6 +116,21 @@ cv::Mat read_image(const fs::path& path, int out_channels, const ConvertRow& con
     }
   }
   return apply_exif_orientation(spec.orientation, converted);
+}
+
+cv::Mat at_size(const cv::Mat& image, int width, int height) {
+  if (image.cols == width && image.rows == height) return image;
+  cv::Mat resized;
+  cv::resize(image, resized, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  return resized;
+}
+
+cv::Mat blurred(const cv::Mat& image) {
+  constexpr double kSigma = 2.0;
+  constexpr int kKernelSize = 17;  // 2 ceil(4 sigma) + 1
+  cv::Mat out;
+  cv::GaussianBlur(image, out, cv::Size(kKernelSize, kKernelSize), kSigma, kSigma, kBorder);
+  return out;
 }
 
 double quantile(std::vector<float> values, double p) {

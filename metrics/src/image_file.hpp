@@ -44,6 +44,15 @@ using ConvertRow =
 /// truncated, has no pixels, is a volume or has more than 300 megapixels or 64 channels.
 cv::Mat read_image(const std::filesystem::path& path, int out_channels, const ConvertRow& convert);
 
+/// The border every metric's filter sees: mirrored with the edge pixel repeated ("dcba|abcd").
+inline constexpr int kBorder = cv::BORDER_REFLECT;
+
+/// The steps the metrics share. at_size: `image` resized to width x height by area averaging
+/// (cv::INTER_AREA), or `image` itself when it has that size. blurred: each channel through
+/// a Gaussian of sigma 2 pixels, its kernel cut at 4 sigma (17 x 17), border kBorder.
+cv::Mat at_size(const cv::Mat& image, int width, int height);
+cv::Mat blurred(const cv::Mat& image);
+
 /// The p-th quantile (0 <= p <= 1) of the values, interpolated linearly between the order
 /// statistics at floor and ceil of p (n - 1), as numpy.percentile's default. Precondition:
 /// values is not empty.

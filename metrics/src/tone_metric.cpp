@@ -17,9 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kSigma = 2.0;
-constexpr int kKernelSize = 17;  // 2 ceil(4 sigma) + 1
-constexpr int kBorder = cv::BORDER_REFLECT;
+using detail::kBorder;
 constexpr double kSeedPercentile = 0.95;
 constexpr float kNearDistance = 6.0f;
 
@@ -65,17 +63,9 @@ ToneFigures tone_metric(const DarknessMap& photo, const DarknessMap& render) {
   check_map(render, "render");
   const int w = photo.width, h = photo.height;
   const cv::Mat photo_d = view(photo);
-  cv::Mat render_d = view(render);
-  if (render.width != w || render.height != h) {
-    cv::Mat resized;
-    cv::resize(render_d, resized, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-    render_d = resized;
-  }
-
-  cv::Mat photo_blurred, render_blurred;
-  const cv::Size kernel(kKernelSize, kKernelSize);
-  cv::GaussianBlur(photo_d, photo_blurred, kernel, kSigma, kSigma, kBorder);
-  cv::GaussianBlur(render_d, render_blurred, kernel, kSigma, kSigma, kBorder);
+  const cv::Mat render_d = detail::at_size(view(render), w, h);
+  const cv::Mat photo_blurred = detail::blurred(photo_d);
+  const cv::Mat render_blurred = detail::blurred(render_d);
 
   // The gradient of the darkness is the gray's negated: the same magnitudes.
   cv::Mat gx, gy, magnitude;

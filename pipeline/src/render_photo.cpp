@@ -142,6 +142,9 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
   // A colour style: one coverage map per ink (sizing/separation.hpp), and per ink its own
   // field, sample and sifting, with its own seed.
   std::vector<std::vector<float>> coverage;
+  std::vector<std::size_t> ink_end;  // a colour style: where each ink's samples end
+  // Ink per cell in one ink: the gray a viewer sees, which both the field and the dots read.
+  sizing::GrayImage encoded;
   if (rgb) {
     const std::vector<sizing::SeparationInk> inks = separation_inks(style);
     coverage = sizing::separate(*rgb, inks, to_rgb(style.paper.color), separation_options(style));
@@ -162,9 +165,12 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
                           progress, result, clock);
       result.sample_inks.insert(result.sample_inks.end(), samples.size(), std::uint16_t(k));
       result.samples.insert(result.samples.end(), samples.begin(), samples.end());
+      ink_end.push_back(result.samples.size());
     }
   } else {
-    const GridSizing field = photo_sizing_field(gray, s, rmin);
+    if (ink_per_cell(style)) encoded = encoded_gray(gray);
+    const GridSizing field = encoded.empty() ? photo_sizing_field(gray, s, rmin)
+                                             : encoded_sizing_field(encoded, s, rmin);
     result.times.field = clock.lap();
     const double estimate = estimate_sample_count(field);
     if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
@@ -194,19 +200,14 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
       // Each ink prints its own coverage, less what the strokes already print.
       sizing::DarknessMap darkness{gray.width, gray.height, std::move(coverage[k])};
       sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
-      const std::size_t end =
-          std::size_t(std::find_if(result.sample_inks.begin() + std::ptrdiff_t(begin),
-                                   result.sample_inks.end(),
-                                   [k](std::uint16_t i) { return i != k; }) -
-                      result.sample_inks.begin());
-      add_ink_dots(drawing, std::span(result.samples).subspan(begin, end - begin), darkness, k);
-      begin = end;
+      add_ink_dots(drawing, std::span(result.samples).subspan(begin, ink_end[k] - begin), darkness,
+                   k);
+      begin = ink_end[k];
     }
     result.overlap = ink_overlap(drawing);
   } else if (ink_per_cell(style)) {
     progress.stage("inking");
     // The darkness the dots print: the photo's, less what the strokes already print.
-    const sizing::GrayImage encoded = encoded_gray(gray);
     sizing::DarknessMap darkness{gray.width, gray.height,
                                  std::vector<float>(encoded.values.size())};
     for (std::size_t i = 0; i < darkness.values.size(); ++i)

@@ -98,30 +98,12 @@ float clean(float v) {
   return std::clamp(v, 0.0f, 1.0f);  // +inf -> 1, -inf -> 0
 }
 
-// Opens `path` and checks its header against `limits`: the ImageErrors every loader gives.
+// Opens `path` and checks its header against `limits` (imageio::open_checked_image).
 std::unique_ptr<imageio::ImageReader> open_checked(const fs::path& path,
                                                    const ImageLimits& limits) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ImageError(path, "no such file");
-  if (fs::is_directory(path, ec)) throw ImageError(path, "is a folder, not an image");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw ImageError(path, "cannot read: " + ec.message());
-  if (size == 0) throw ImageError(path, "empty file");
-
-  std::string why;
-  auto in = imageio::open_image(path, why);
-  if (!in) throw ImageError(path, why);
-  const imageio::ImageHeader& spec = in->header();
-  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
-    throw ImageError(path, "image has no pixels");
-  if (spec.depth > 1) throw ImageError(path, "volume images are not supported");
-  if (spec.width > limits.max_side || spec.height > limits.max_side ||
-      std::uint64_t(spec.width) * std::uint64_t(spec.height) > limits.max_pixels) {
-    throw ImageError(path, "image of " + std::to_string(spec.width) + " x " +
-                               std::to_string(spec.height) + " pixels exceeds the limit of " +
-                               std::to_string(limits.max_pixels / 1'000'000) + " megapixels");
-  }
-  if (spec.channels > 64) throw ImageError(path, "too many channels");
+  std::string problem;
+  auto in = imageio::open_checked_image(path, limits, problem);
+  if (!in) throw ImageError(path, problem);
   return in;
 }
 

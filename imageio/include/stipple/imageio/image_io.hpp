@@ -45,6 +45,19 @@ class ImageReader {
 /// `error` and error() carry the reason instead.
 std::unique_ptr<ImageReader> open_image(const std::filesystem::path& path, std::string& error);
 
+/// How large an image a loader accepts: a 100 MP photo passes.
+struct ImageLimits {
+  std::uint64_t max_pixels = 300'000'000;  // 300 megapixels
+  int max_side = 100'000;
+};
+
+/// open_image after the checks every loader makes, in this order: the file exists, is not a
+/// folder, is not empty, opens, has pixels, is not a volume, is within `limits`, has at most 64
+/// channels. On failure returns null and sets `problem` to the one-line reason (without the
+/// path), e.g. "empty file" or "image of W x H pixels exceeds the limit of N megapixels".
+std::unique_ptr<ImageReader> open_checked_image(const std::filesystem::path& path,
+                                                const ImageLimits& limits, std::string& problem);
+
 /// The same through OpenImageIO whatever the format (for tests that compare the two).
 std::unique_ptr<ImageReader> open_image_with_openimageio(const std::filesystem::path& path,
                                                          std::string& error);

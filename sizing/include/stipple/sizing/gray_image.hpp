@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "stipple/imageio/image_io.hpp"
+
 namespace stipple::sizing {
 
 /// How pixel values become gray values g in [0, 1] (1 = white, i.e. paper).
@@ -34,10 +36,7 @@ struct ToneOptions {
 
 /// Limits that keep a hostile file (a decompression bomb) from exhausting memory: checked
 /// against the header before any pixel is read.
-struct ImageLimits {
-  std::uint64_t max_pixels = 300'000'000;  // 300 megapixels: a 100 MP photo passes
-  int max_side = 100'000;
-};
+using ImageLimits = imageio::ImageLimits;  // 300 megapixels, 100,000 px a side
 
 /// Gray values, row-major, `values[y * width + x]`, g in [0, 1] with 1 = white. The EXIF
 /// orientation has been applied, so (0, 0) is the top-left pixel as the photo is meant to be
