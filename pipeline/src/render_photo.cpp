@@ -148,9 +148,10 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
   if (rgb) {
     const std::vector<sizing::SeparationInk> inks = separation_inks(style);
     coverage = sizing::separate(*rgb, inks, to_rgb(style.paper.color), separation_options(style));
-    // The inks' samples are independent, so their dots overlap: each covers enough to show
-    // its share under the later inks.
-    sizing::cover_for_overlap(coverage);
+    // The inks' samples are independent, so their dots overlap: opaque inks each cover
+    // enough to show their share under the later inks; overprinted ones are meant to
+    // overlap, and the separation counts on their falling independently.
+    if (style.colors.mixing == styles::Mixing::juxtapose) sizing::cover_for_overlap(coverage);
     std::vector<GridSizing> fields;
     double estimate = 0;
     for (const auto& c : coverage) {
@@ -193,6 +194,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
   if (rgb) {
     progress.stage("inking");
     drawing.inks.clear();
+    drawing.overprint = style.colors.mixing == styles::Mixing::overprint;
     for (const styles::Ink& ink : style.colors.inks)
       drawing.inks.push_back({ink.name, to_color(ink.color)});
     std::size_t begin = 0;

@@ -116,7 +116,7 @@ std::string text_string(std::string_view utf8) {
 }
 
 void write(const std::filesystem::path& file, double width_pt, double height_pt,
-           const ContentStream& content, const Info& info) {
+           const ContentStream& content, const Info& info, std::span<const Form> forms) {
   const std::string stream = deflated(content.text());
   ContentStream box(3);
   box << 0 << 0 << width_pt << height_pt;
@@ -131,8 +131,16 @@ void write(const std::filesystem::path& file, double width_pt, double height_pt,
   object("<< /Type /Pages /Kids [3 0 R] /Count 1 >>");
   std::string media = box.text();
   media.pop_back();  // the trailing space
-  object("<< /Type /Page /Parent 2 0 R /MediaBox [" + media +
-         "] /Resources << >> /Contents 4 0 R >>");
+  // Objects 1-5 are fixed; the forms follow from 6.
+  std::string resources = "<< >>";
+  if (!forms.empty()) {
+    resources = "<< /ExtGState << /Multiply << /BM /Multiply >> >> /XObject <<";
+    for (std::size_t i = 0; i < forms.size(); ++i)
+      resources += " /Form" + std::to_string(i) + " " + std::to_string(6 + i) + " 0 R";
+    resources += " >> >>";
+  }
+  object("<< /Type /Page /Parent 2 0 R /MediaBox [" + media + "] /Resources " + resources +
+         " /Contents 4 0 R >>");
   object("<< /Length " + std::to_string(stream.size()) + " /Filter /FlateDecode >>\nstream\n" +
          stream + "\nendstream");
   std::string dictionary = "<< /Producer " + text_string(info.creator) + " /Creator " +
@@ -141,6 +149,16 @@ void write(const std::filesystem::path& file, double width_pt, double height_pt,
     dictionary += " /CreationDate " + text_string(info.creation_date);
   if (!info.subject.empty()) dictionary += " /Subject " + text_string(info.subject);
   object(dictionary + " >>");
+  for (const Form& form : forms) {
+    ContentStream bbox(6);
+    for (const double v : form.bbox) bbox << v;
+    std::string b = bbox.text();
+    b.pop_back();
+    const std::string body = deflated(form.content.text());
+    object("<< /Type /XObject /Subtype /Form /BBox [" + b +
+           "] /Group << /S /Transparency /I true >> /Length " + std::to_string(body.size()) +
+           " /Filter /FlateDecode >>\nstream\n" + body + "\nendstream");
+  }
 
   const std::size_t xref = out.size();
   out += "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n";

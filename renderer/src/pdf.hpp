@@ -7,6 +7,7 @@
 // Internal to stipple::renderer.
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -40,10 +41,18 @@ struct Info {
   std::string subject;        // UTF-8; empty: none
 };
 
+/// A form XObject the page's content paints as /Form<index> (`/Form0 Do`): an isolated
+/// transparency group, so that what it paints is composited as one, with the blend mode in
+/// force at the `Do` (the page's resources name /Multiply, an ExtGState of /BM /Multiply).
+struct Form {
+  ContentStream content{6};
+  double bbox[4] = {0, 0, 0, 0};  // x0 y0 x1 y1 in the form's space (the CTM at the Do)
+};
+
 /// Writes `file`: one page of width_pt x height_pt points whose content is `content`
-/// (deflated), and `info`. Throws RenderError when the file cannot be written.
+/// (deflated), its forms, and `info`. Throws RenderError when the file cannot be written.
 void write(const std::filesystem::path& file, double width_pt, double height_pt,
-           const ContentStream& content, const Info& info);
+           const ContentStream& content, const Info& info, std::span<const Form> forms = {});
 
 /// A PDF text string for a UTF-8 value: a literal (escaped) string when it is printable
 /// ASCII, else UTF-16BE with a byte order mark, in hex (malformed UTF-8 becomes U+FFFD).

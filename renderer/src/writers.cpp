@@ -217,6 +217,7 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
       }
     }
   };
+  std::vector<unsigned char> before;  // overprint: the canvas before the ink being drawn
   for (std::size_t k = 0; k < groups.inks.size(); ++k) {
     const std::span<const std::size_t> dots = dots_of(k);
     if (dots.empty()) continue;
@@ -225,6 +226,35 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
         const unsigned a = raster::coverage_byte(c);
         unsigned char& p = canvas.data[y * canvas.stride + x];
         p = a == 255 ? 255 : raster::blend_byte(p, 255, a);
+      });
+    } else if (drawing.overprint) {
+      // Multiply: where the ink lies, a pixel becomes ink x (what was there before the ink),
+      // premultiplied: ink x (1 - alpha + color) over a transparent paper shows the ink.
+      const Color& ink = groups.inks[k].color;
+      const unsigned ink_byte[3] = {cairo_byte(ink.b), cairo_byte(ink.g), cairo_byte(ink.r)};
+      before.assign(canvas.data, canvas.data + canvas.stride * canvas.height);
+      each_dot(dots, [&](int x, int y, double c) {
+        const unsigned a = raster::coverage_byte(c);
+        auto* p = reinterpret_cast<std::uint32_t*>(canvas.data + y * canvas.stride) + x;
+        std::uint32_t under;
+        std::memcpy(&under, before.data() + y * canvas.stride + std::ptrdiff_t(x) * 4, 4);
+        const unsigned alpha = under >> 24;
+        std::uint32_t src = 0xFF000000u;
+        for (int channel = 0; channel < 3; ++channel) {
+          const unsigned b = (under >> (8 * channel)) & 0xFF;
+          src |= std::uint32_t((ink_byte[channel] * (255 - alpha + b) + 127) / 255) << (8 * channel);
+        }
+        if (a == 255) {
+          *p = src;
+          return;
+        }
+        const std::uint32_t dst = *p;
+        std::uint32_t out = 0;
+        for (int shift = 0; shift < 32; shift += 8) {
+          out |= std::uint32_t(raster::blend_byte((dst >> shift) & 0xFF, (src >> shift) & 0xFF, a))
+                 << shift;
+        }
+        *p = out;
       });
     } else {
       const Color& ink = groups.inks[k].color;
@@ -707,13 +737,15 @@ void write_svg(const Drawing& drawing, const Page& page, const fs::path& file,
     }
   };
 
+  // Overprinted inks: each ink's group, its own dots united, multiplies what is under it.
+  const char* const blend = drawing.overprint ? " style=\"mix-blend-mode:multiply\"" : "";
   if (options.layer_per_ink) {
     for (std::size_t k = 0; k < groups.inks.size(); ++k) {
       out << "<g inkscape:groupmode=\"layer\" inkscape:label=\"";
       out.text(groups.inks[k].name);
       out << "\" id=\"ink" << std::to_string(k) << "\" ";
       paint(groups.inks[k].color);
-      out << ">\n";
+      out << blend << ">\n";
       dots(groups.dots_of(k));
       out << "</g>\n";
     }
@@ -730,7 +762,7 @@ void write_svg(const Drawing& drawing, const Page& page, const fs::path& file,
       out.text(groups.inks[k].name);
       out << "\" ";
       paint(groups.inks[k].color);
-      out << ">\n";
+      out << blend << ">\n";
       dots(groups.dots_of(k));
       out << "</g>\n";
     }
@@ -811,21 +843,37 @@ void write_pdf(const Drawing& drawing, const Page& page, const fs::path& file) {
   const InkGroups groups = group_by_ink(drawing, page);
   const bool round = drawing.shape == DotShape::circle;
   if (round) c.op("1 J");
+  // Overprinted inks: each ink's dots are a form (pdf::Form), composited with /Multiply.
+  std::vector<pdf::Form> forms;
+  double reach = 0;
+  for (const Dot& d : drawing.dots) reach = std::max(reach, d.radius);
   for (std::size_t g = 0; g < groups.inks.size(); ++g) {
     const auto dots = groups.dots_of(g);
     if (dots.empty()) continue;
+    pdf::ContentStream* out = &c;
+    if (drawing.overprint) {
+      forms.emplace_back();
+      pdf::Form& form = forms.back();
+      form.content.set_decimals(decimals);
+      const double bbox[4] = {-reach - 1, -reach - 1, drawing.width + reach + 1,
+                              drawing.height + reach + 1};
+      std::copy(bbox, bbox + 4, form.bbox);
+      c.op("q /Multiply gs /Form" + std::to_string(forms.size() - 1) + " Do Q");
+      out = &form.content;
+      if (round) out->op("1 J");
+    }
     const Color& ink = groups.inks[g].color;
-    c.color(ink.r, ink.g, ink.b, false);
+    out->color(ink.r, ink.g, ink.b, false);
     if (round) {
-      c.color(ink.r, ink.g, ink.b, true);
-      add_round_dots(c, drawing, dots);
+      out->color(ink.r, ink.g, ink.b, true);
+      add_round_dots(*out, drawing, dots);
       continue;
     }
     for (std::size_t n = 0; n < dots.size(); ++n) {
       const Dot& d = drawing.dots[dots[n]];
-      c << d.x - d.radius << d.y - d.radius << 2 * d.radius << 2 * d.radius;
-      c.op("re");
-      if ((n + 1) % kDotsPerPath == 0 || n + 1 == dots.size()) c.op("f");
+      *out << d.x - d.radius << d.y - d.radius << 2 * d.radius << 2 * d.radius;
+      out->op("re");
+      if ((n + 1) % kDotsPerPath == 0 || n + 1 == dots.size()) out->op("f");
     }
   }
   if (std::any_of(drawing.strokes.begin(), drawing.strokes.end(),
@@ -851,7 +899,7 @@ void write_pdf(const Drawing& drawing, const Page& page, const fs::path& file) {
   // The whole metadata in the Subject, as TOML (the information dictionary has no room for
   // custom keys that readers show).
   if (!drawing.metadata.empty()) info.subject = metadata_toml(drawing);
-  pdf::write(file, width_pt, height_pt, c, info);
+  pdf::write(file, width_pt, height_pt, c, info, forms);
 }
 
 }  // namespace

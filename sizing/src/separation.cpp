@@ -325,6 +325,8 @@ void check_arguments(std::span<const SeparationInk> inks, const std::array<doubl
   check_color(paper, "the paper colour");
   if (!std::isfinite(options.gcr) || options.gcr < 0 || options.gcr > 1)
     throw InvalidArgument("gcr must be in [0, 1]");
+  if (options.mixing == Mixing::overprint && options.model != SeparationModel::cmyk)
+    throw InvalidArgument("overprinted inks need the cmyk separation");
   if (options.model != SeparationModel::cmyk) return;
   if (inks.size() != 4)
     throw InvalidArgument("cmyk separation needs 4 inks (cyan, magenta, yellow, black), not " +
@@ -359,12 +361,148 @@ void check_arguments(std::span<const SeparationInk> inks, const std::array<doubl
   }
 }
 
+
+/// The overprint model's solution for one colour (separation.hpp, Mixing::overprint), for
+/// the inks cyan, magenta, yellow, black in that order (check_arguments has checked it).
+class OverprintSolver {
+ public:
+  OverprintSolver(std::span<const SeparationInk> inks, const std::array<double, 3>& paper,
+                  double gcr)
+      : gcr_(gcr) {
+    for (int c = 0; c < 3; ++c) paper_[c] = paper[c];
+    for (int k = 0; k < 4; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        // A paper channel of 0 stays 0 whatever the inks: nothing to absorb there.
+        const double tau = paper[c] > 0 ? std::clamp(inks[k].rgb[c] / paper[c], 0.0, 1.0) : 1.0;
+        d_[k][c] = 1 - tau;
+      }
+    }
+  }
+
+  void solve(const double (&color)[3], double (&out)[4]) const {
+    double t[3];
+    for (int c = 0; c < 3; ++c)
+      t[c] = paper_[c] > 0 ? std::clamp(color[c] / paper_[c], kFloor, 1.0) : 1.0;
+    // Black: gcr of the most it can take, the share that leaves every channel reachable.
+    double k_max = 1;
+    for (int c = 0; c < 3; ++c)
+      if (d_[3][c] > 0) k_max = std::min(k_max, (1 - t[c]) / d_[3][c]);
+    k_max = std::max(0.0, k_max);
+    double k = gcr_ * k_max;
+    double a[3];
+    if (!solve_cmy(t, k, a)) {
+      // Inks that are not ideal: cyan, magenta and yellow cannot print every remainder that
+      // black leaves. The blacks that can be completed form an interval; take its point
+      // nearest to gcr's choice, found from the nearest of 33 trial blacks by bisection.
+      double feasible = -1;
+      for (int i = 0; i <= 32; ++i) {
+        const double trial = k_max * i / 32;
+        double b[3];
+        if (solve_cmy(t, trial, b) && (feasible < 0 || std::abs(trial - k) < std::abs(feasible - k)))
+          feasible = trial;
+      }
+      if (feasible >= 0) {
+        double lo = feasible, hi = k;  // lo is feasible, hi is not
+        for (int i = 0; i < 50; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          double b[3];
+          (solve_cmy(t, mid, b) ? lo : hi) = mid;
+        }
+        k = lo;
+        solve_cmy(t, k, a);
+      }
+      // Else out of gamut: gcr's black and the clamped rest.
+    }
+    for (int j = 0; j < 3; ++j) out[j] = std::clamp(a[j], 0.0, 1.0);
+    out[3] = k;
+  }
+
+  /// Cyan, magenta and yellow for the remainder of t after black k: sum_j ln(1 - a_j d_jc) =
+  /// ln r_c, c = R, G, B, by Newton's method from the ideal-ink solution (ink j filters
+  /// mostly channel j). True when it converges inside [0, 1]^3; a holds the last iterate.
+  bool solve_cmy(const double (&t)[3], double k, double (&a)[3]) const {
+    double r[3];
+    for (int c = 0; c < 3; ++c) r[c] = std::clamp(t[c] / (1 - k * d_[3][c]), kFloor, 1.0);
+    for (int j = 0; j < 3; ++j) a[j] = d_[j][j] > 0 ? (1 - r[j]) / d_[j][j] : 0.0;
+    for (int iteration = 0; iteration < 30; ++iteration) {
+      double f[3], jac[3][3];
+      double worst = 0;
+      for (int c = 0; c < 3; ++c) {
+        f[c] = -std::log(r[c]);
+        for (int j = 0; j < 3; ++j) {
+          const double m = std::max(kFloor * kFloor, 1 - a[j] * d_[j][c]);
+          f[c] += std::log(m);
+          jac[c][j] = -d_[j][c] / m;
+        }
+        worst = std::max(worst, std::abs(f[c]));
+      }
+      if (worst < 1e-13) break;
+      double step[3];
+      if (!solve3(jac, f, step)) return false;
+      for (int j = 0; j < 3; ++j) {
+        // Never through the point where an ink would absorb all of a channel.
+        double bound = 2;
+        for (int c = 0; c < 3; ++c)
+          if (d_[j][c] > 0) bound = std::min(bound, (1 - 1e-9) / d_[j][c]);
+        a[j] = std::clamp(a[j] - step[j], -1.0, bound);
+      }
+    }
+    constexpr double slack = 1e-9;
+    for (int j = 0; j < 3; ++j)
+      if (!(a[j] >= -slack && a[j] <= 1 + slack)) return false;
+    // Converged?
+    for (int c = 0; c < 3; ++c) {
+      double product = 1;
+      for (int j = 0; j < 3; ++j) product *= 1 - std::clamp(a[j], 0.0, 1.0) * d_[j][c];
+      if (std::abs(product - r[c]) > 1e-9) return false;
+    }
+    return true;
+  }
+
+ private:
+  // The darkest transmittance solved for, so that logarithms stay finite (a millionth of
+  // the paper: full coverage comes back within 1e-6).
+  static constexpr double kFloor = 1e-6;
+
+  // x = m^-1 v by Cramer's rule; false when m is singular.
+  static bool solve3(const double (&m)[3][3], const double (&v)[3], double (&x)[3]) {
+    const auto det3 = [](const double (&a)[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double det = det3(m);
+    if (!(std::abs(det) > 1e-12)) return false;
+    for (int j = 0; j < 3; ++j) {
+      double mj[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) mj[r][c] = c == j ? v[r] : m[r][c];
+      x[j] = det3(mj) / det;
+    }
+    return true;
+  }
+
+  double gcr_;
+  double paper_[3];
+  double d_[4][3];
+};
+
 }  // namespace
 
 std::array<double, 3> mix_inks(std::span<const double> coverage,
-                               std::span<const SeparationInk> inks, std::array<double, 3> paper) {
+                               std::span<const SeparationInk> inks, std::array<double, 3> paper,
+                               Mixing mixing) {
   if (coverage.size() != inks.size()) throw InvalidArgument("mix_inks needs one coverage per ink");
   std::array<double, 3> color = paper;
+  if (mixing == Mixing::overprint) {
+    for (std::size_t k = 0; k < inks.size(); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const double tau = paper[c] > 0 ? std::clamp(inks[k].rgb[c] / paper[c], 0.0, 1.0) : 1.0;
+        color[c] *= 1 - coverage[k] * (1 - tau);
+      }
+    }
+    return color;
+  }
   for (std::size_t k = 0; k < inks.size(); ++k)
     for (int c = 0; c < 3; ++c) color[c] += coverage[k] * (inks[k].rgb[c] - paper[c]);
   return color;
@@ -373,12 +511,52 @@ std::array<double, 3> mix_inks(std::span<const double> coverage,
 std::vector<double> separate_color(std::array<double, 3> color, std::span<const SeparationInk> inks,
                                    std::array<double, 3> paper, const SeparationOptions& options) {
   check_arguments(inks, paper, options);
-  const Separator separator(inks, paper, options);
   const double x[3] = {color[0], color[1], color[2]};
+  if (options.mixing == Mixing::overprint) {
+    double c[4];
+    OverprintSolver(inks, paper, options.gcr).solve(x, c);
+    return {c, c + 4};
+  }
+  const Separator separator(inks, paper, options);
   std::vector<double> c(inks.size());
   separator.solve(x, c.data());
   return c;
 }
+
+namespace {
+
+// Mixing::overprint: each pixel solved on its own (a closed form for black and three Newton
+// steps or so for the rest), in parallel by rows; the result does not depend on the split.
+std::vector<std::vector<float>> separate_overprint(const RgbImage& image,
+                                                   std::span<const SeparationInk> inks,
+                                                   std::array<double, 3> paper,
+                                                   const SeparationOptions& options) {
+  const OverprintSolver solver(inks, paper, options.gcr);
+  const std::size_t width = std::size_t(image.width), rows = std::size_t(image.height);
+  std::vector<std::vector<float>> maps(4);
+  tbb::parallel_for(0, 4, [&](int k) { maps[k].resize(width * rows); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows), [&](const auto& range) {
+    float last[3] = {-1, -1, -1};
+    double c[4] = {};
+    for (std::size_t y = range.begin(); y != range.end(); ++y) {
+      for (std::size_t x = 0; x < width; ++x) {
+        const std::size_t i = y * width + x;
+        const float* px = image.values.data() + i * 3;
+        if (std::memcmp(px, last, sizeof last) != 0) {
+          double color[3];
+          for (int a = 0; a < 3; ++a)
+            color[a] = std::isnan(px[a]) ? 0.0 : std::clamp(double(px[a]), 0.0, 1.0);
+          solver.solve(color, c);
+          std::memcpy(last, px, sizeof last);
+        }
+        for (int k = 0; k < 4; ++k) maps[k][i] = float(c[k]);
+      }
+    }
+  });
+  return maps;
+}
+
+}  // namespace
 
 std::vector<std::vector<float>> separate(const RgbImage& image, std::span<const SeparationInk> inks,
                                          std::array<double, 3> paper,
@@ -387,6 +565,7 @@ std::vector<std::vector<float>> separate(const RgbImage& image, std::span<const 
   if (image.width < 0 || image.height < 0 ||
       image.values.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
     throw InvalidArgument("an RGB image needs 3 values per pixel");
+  if (options.mixing == Mixing::overprint) return separate_overprint(image, inks, paper, options);
   const Separator separator(inks, paper, options);
   const int nk = separator.inks();
   const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);

@@ -525,6 +525,11 @@ void Layer::check(const Style& style) const {
             "colors.separation = \"cmyk\" needs 4 inks (cyan, magenta, yellow, black), got " +
                 std::to_string(style.colors.inks.size()));
   }
+  if (style.colors.mixing == Mixing::overprint && style.colors.separation != Separation::cmyk) {
+    fail_at({"colors.mixing", "colors.separation"},
+            "colors.mixing = \"overprint\" needs colors.separation = \"cmyk\", not " +
+                quote(to_string(style.colors.separation)));
+  }
   check_ratio("edges.width", style.edges.width, up_to_ten,
               {{"edges.width", readable_number(style.edges.width)}, spacing});
   check_ratio("svg.pen_width", style.svg.pen_width, positive,

@@ -111,6 +111,10 @@ std::string_view to_string(GcodeOrigin origin) {
   return origin == GcodeOrigin::lower_left ? "lower_left" : "upper_left";
 }
 
+std::string_view to_string(Mixing mixing) {
+  return mixing == Mixing::juxtapose ? "juxtapose" : "overprint";
+}
+
 std::string_view to_string(Separation separation) {
   switch (separation) {
     case Separation::none:

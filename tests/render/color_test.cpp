@@ -135,6 +135,47 @@ TEST_F(Color, FlatInGamutPatchesKeepTheirColour) {
   EXPECT_LT(std::abs(std::stod(m[1])), 2.0) << t.output;
 }
 
+// The cmyk preset overprints its inks: the PDF (pdftoppm) and the SVG (Chromium) show the
+// PNG's colours, mean DE2000 against the PNG (stipple tone --color) small.
+TEST_F(Color, OverprintedPdfAndSvgShowThePngsColours) {
+  const fs::path photo = fs::path(STIPPLE_SOURCE_DIR) / "gallery/photos/coffee.png";
+  const auto r = run_stipple("render " + q(photo) + " --style cmyk -q --size 80x80mm --dpi 150 -o " +
+                             q(dir / "a.png") + " -o " + q(dir / "a.pdf") + " -o " +
+                             q(dir / "a.svg"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count(read_file(dir / "a.svg"), "mix-blend-mode:multiply"), 4u);
+  const auto delta_e = [&](const fs::path& other) {
+    const auto t = run_stipple("tone " + q(dir / "a.png") + " " + q(other) + " --color --json");
+    EXPECT_EQ(t.exit_code, 0) << t.output;
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(t.output, m, std::regex("\"mean_delta_e\": ([0-9.eE+-]+)")))
+        << t.output;
+    return m.size() > 1 ? std::stod(m[1]) : 1e9;
+  };
+  if (fs::exists("/usr/bin/pdftoppm")) {
+    const auto p = run_command("/usr/bin/pdftoppm -r 600 -png -singlefile " + q(dir / "a.pdf") +
+                               " " + q(dir / "pdf"));
+    ASSERT_EQ(p.exit_code, 0) << p.output;
+    EXPECT_LT(delta_e(dir / "pdf.png"), 1.5);
+  }
+  if (fs::exists("/usr/bin/chromium")) {
+    // 80 mm = 302 CSS px; a page of that size shows the SVG at 1:1, at two device pixels per
+    // CSS pixel (at one, Chromium's anti-aliasing of dots of a pixel or two prints them
+    // lighter: DE2000 4.9 there, 1.6 here; without the blend, 15).
+    write_file(dir / "page.html",
+               "<html><body style='margin:0'><img src='a.svg' style='width:302px;"
+               "height:302px;display:block'></body></html>");
+    const auto c = run_command(
+        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
+        "--no-first-run --disable-background-networking --disable-component-update "
+        "--disable-sync --hide-scrollbars --force-device-scale-factor=2 --user-data-dir=" +
+        q(dir / "chrome") + " --window-size=302,302 --screenshot=" + q(dir / "svg.png") + " " +
+        q("file://" + (dir / "page.html").string()));
+    ASSERT_TRUE(fs::exists(dir / "svg.png")) << c.output;
+    EXPECT_LT(delta_e(dir / "svg.png"), 3.0);
+  }
+}
+
 // A pen plotter's G-code: one file with a pause per pen change, or one file per pen.
 TEST_F(Color, GcodeHasAPenChangePerInkOrAFilePerInk) {
   const fs::path photo = fs::path(STIPPLE_SOURCE_DIR) / "gallery/photos/coffee.png";

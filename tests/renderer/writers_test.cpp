@@ -6,6 +6,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -403,6 +404,44 @@ TEST(Writers, RasterDrawsInksInOrderThenEdges) {
     for (int x = 0; x < px(15); ++x) red += 1 - png.at(x, y, 1);
   const double mm_per_px = 100.0 / png.width;  // (the raster size is rounded)
   EXPECT_NEAR(red * mm_per_px * mm_per_px / (std::numbers::pi * 100 / 2), 1.0, 1e-3);
+}
+
+// Overprinted inks multiply: cyan over magenta is blue, and a dot over a dot of its own ink
+// prints that ink once (the ink's dots are one layer). The PDF (pdftoppm) and the SVG agree.
+TEST(Writers, OverprintedInksMultiplyWhereTheyOverlap) {
+  Drawing d;
+  d.width = d.height = 100;
+  d.overprint = true;
+  d.inks = {{"cyan", {0, 1, 1}}, {"magenta", {1, 0, 1}}, {"yellow", {1, 1, 0}}};
+  d.dots = {{30, 30, 12, 0}, {40, 30, 12, 1},   // cyan and magenta, overlapping
+            {70, 70, 12, 2}, {76, 70, 12, 2}};  // two yellow dots, overlapping
+  Page page{.width_mm = 100, .height_mm = 100, .dpi = 100};
+  TempDir dir;
+  write_drawing(d, page, dir / "o.png", OutputFormat::raster);
+  write_drawing(d, page, dir / "o.pdf", OutputFormat::pdf);
+  write_drawing(d, page, dir / "o.svg", OutputFormat::svg);
+  EXPECT_NE(read_file(dir / "o.svg").find("mix-blend-mode:multiply"), std::string::npos);
+  const auto px = [](double mm) { return int(mm / 25.4 * 100); };
+  const auto expect_rgb = [&](const Raster& r, double x, double y, std::array<float, 3> rgb,
+                              const char* what) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.at(px(x), px(y), c), rgb[c], 0.02) << what << c;
+  };
+  for (const bool pdf : {false, true}) {
+    if (pdf) {
+      if (!fs::exists("/usr/bin/pdftoppm")) GTEST_SKIP() << "no pdftoppm";
+      const auto r = test::run_command("/usr/bin/pdftoppm -r 100 -png -singlefile '" +
+                                       (dir / "o.pdf").string() + "' '" +
+                                       (dir / "p").string() + "'");
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const Raster r = read_raster(dir / (pdf ? "p.png" : "o.png"));
+    const char* what = pdf ? "pdf channel " : "png channel ";
+    expect_rgb(r, 22, 30, {0, 1, 1}, what);  // cyan alone
+    expect_rgb(r, 48, 30, {1, 0, 1}, what);  // magenta alone
+    expect_rgb(r, 35, 30, {0, 0, 1}, what);  // both: blue
+    expect_rgb(r, 73, 70, {1, 1, 0}, what);  // yellow over yellow: yellow
+    expect_rgb(r, 50, 90, {1, 1, 1}, what);  // paper
+  }
 }
 
 // Exact-area dots: the one-color page's ink is the dots' area within 1/1000 (Cairo's

@@ -32,10 +32,15 @@ std::vector<SeparationInk> six_pens() {
 }
 
 SeparationOptions cmyk(double gcr = 1.0) {
-  return {SeparationModel::cmyk, gcr};
+  SeparationOptions o;
+  o.model = SeparationModel::cmyk;
+  o.gcr = gcr;
+  return o;
 }
 SeparationOptions palette() {
-  return {SeparationModel::palette, 1.0};
+  SeparationOptions o;
+  o.model = SeparationModel::palette;
+  return o;
 }
 
 double distance(const Color& a, const Color& b) {
@@ -413,6 +418,68 @@ TEST(Separation, InvalidArgumentsAreRefused) {
   short_image.values.pop_back();
   EXPECT_THROW(separate(short_image, ideal_cmyk(), kWhite, cmyk()), stipple::InvalidArgument);
   EXPECT_THROW(separate_color({0, 0, 0}, {}, kWhite, palette()), stipple::InvalidArgument);
+}
+
+SeparationOptions overprint(double gcr) {
+  SeparationOptions o = cmyk(gcr);
+  o.mixing = Mixing::overprint;
+  return o;
+}
+
+// Overprinted transparent inks: every colour that some coverages of cyan, magenta and yellow
+// print (with or without black) comes back exactly, whatever gcr moves to black; magenta over
+// yellow is red.
+TEST(Separation, OverprintReconstructsItsGamut) {
+  const std::vector<SeparationInk> own = {{"cyan", {0.0, 0.62, 0.88}},
+                                          {"magenta", {0.9, 0.0, 0.55}},
+                                          {"yellow", {1.0, 0.93, 0.0}},
+                                          {"black", {0.12, 0.1, 0.1}}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const auto& [inks, paper] : {std::pair{ideal_cmyk(), kWhite},
+                                    std::pair{own, Color{0.98, 0.97, 0.94}}}) {
+    for (int n = 0; n < 300; ++n) {
+      const std::vector<double> made = {0.99 * u(rng), 0.99 * u(rng), 0.99 * u(rng),
+                                        n % 2 ? 0.6 * u(rng) : 0.0};
+      const Color color = mix_inks(made, inks, paper, Mixing::overprint);
+      for (const double gcr : {0.0, 0.5, 1.0}) {
+        const auto c = separate_color(color, inks, paper, overprint(gcr));
+        ASSERT_EQ(c.size(), 4u);
+        for (const double v : c) EXPECT_TRUE(v >= 0 && v <= 1) << v;
+        const Color back = mix_inks(c, inks, paper, Mixing::overprint);
+        EXPECT_LT(max_channel_error(back, color), 1e-9) << n << " gcr " << gcr;
+      }
+    }
+  }
+  const auto red = separate_color({1, 0, 0}, ideal_cmyk(), kWhite, overprint(1.0));
+  EXPECT_NEAR(red[0], 0, 1e-5);
+  EXPECT_NEAR(red[1], 1, 1e-5);
+  EXPECT_NEAR(red[2], 1, 1e-5);
+  EXPECT_NEAR(red[3], 0, 1e-5);
+  // Greys: black alone at gcr 1, cyan, magenta and yellow alone at gcr 0.
+  for (const double v : {0.0, 0.3, 0.7, 1.0}) {
+    const auto full = separate_color({v, v, v}, ideal_cmyk(), kWhite, overprint(1.0));
+    EXPECT_NEAR(full[3], 1 - v, 1e-5);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(full[k], 0, 1e-5);
+    const auto none = separate_color({v, v, v}, ideal_cmyk(), kWhite, overprint(0.0));
+    EXPECT_NEAR(none[3], 0, 1e-5);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(none[k], 1 - v, 1e-5);
+  }
+  // An image gives each pixel its colour's solution.
+  const std::vector<Color> colors = {{0.2, 0.5, 0.9}, {0.8, 0.3, 0.1}, {0.5, 0.5, 0.5}};
+  const auto maps = separate(image_of(colors), ideal_cmyk(), kWhite, overprint(1.0));
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const auto c = separate_color(colors[i], ideal_cmyk(), kWhite, overprint(1.0));
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(maps[k][i], c[k], 1e-6);
+  }
+  // Overprinting is for process inks only.
+  EXPECT_THROW(separate(image_of(colors), six_pens(), kWhite,
+                        [] {
+                          SeparationOptions o = palette();
+                          o.mixing = Mixing::overprint;
+                          return o;
+                        }()),
+               stipple::InvalidArgument);
 }
 
 // A photo at 2362 x 2362 (20 cm at 300 dpi), upscaled from chelsea.png: the time is printed,

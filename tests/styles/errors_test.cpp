@@ -240,6 +240,10 @@ TEST(Errors, InkPalettesAtTheInk) {
                 Kind::out_of_range,
                 "t.toml:3:8: colors.separation = \"cmyk\" needs 4 inks (cyan, magenta, yellow, "
                 "black), got 2"});
+  expect_error({"[colors]\nseparation = \"palette\"\nmixing = \"overprint\"\ninks = [\"red\"]\n",
+                Kind::out_of_range,
+                "t.toml:3:10: colors.mixing = \"overprint\" needs colors.separation = \"cmyk\", "
+                "not \"palette\""});
   std::string many = "[colors]\ninks = [";
   for (int i = 0; i < 17; ++i) many += "\"i" + std::to_string(i) + "=#000\", ";
   many += "]\n";

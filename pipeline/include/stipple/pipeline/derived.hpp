@@ -59,6 +59,8 @@ inline sizing::SeparationOptions separation_options(const styles::Style& s) {
   o.model = s.colors.separation == styles::Separation::cmyk ? sizing::SeparationModel::cmyk
                                                             : sizing::SeparationModel::palette;
   o.gcr = s.colors.gcr;
+  o.mixing = s.colors.mixing == styles::Mixing::overprint ? sizing::Mixing::overprint
+                                                          : sizing::Mixing::juxtapose;
   return o;
 }
 

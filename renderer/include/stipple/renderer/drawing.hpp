@@ -51,6 +51,10 @@ struct Drawing {
   /// Dot inks (Dot::ink indexes them); empty means one ink of Page::ink. Edge strokes are
   /// drawn in Page::ink.
   std::vector<Ink> inks;
+  /// Transparent inks (process colour): each ink's dots, as one layer (their overlaps counted
+  /// once), multiply what lies under them, channel by channel in encoded values (the
+  /// multiply blend of PDF and SVG); otherwise each ink covers what is under it.
+  bool overprint = false;
   /// Key/value pairs recorded in every output (SVG <metadata>, PDF metadata, PNG/TIFF text),
   /// e.g. the effective style and seed, so a render can be reproduced exactly.
   std::vector<std::pair<std::string, std::string>> metadata;

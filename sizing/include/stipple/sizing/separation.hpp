@@ -1,9 +1,9 @@
 #pragma once
 // Colour separation: a colour photo becomes one coverage map per ink.
 //
-// The mixing model. Stipple dots of different inks are juxtaposed, not printed over each
-// other (the pipeline keeps their overlap low), so a region's colour is the area-weighted
-// mean of the paper and of the inks that cover it:
+// The mixing models. Opaque inks (pens): stipple dots of different inks are juxtaposed, not
+// printed over each other, so a region's colour is the area-weighted mean of the paper and
+// of the inks that cover it:
 //
 //   color = (1 - sum_k c_k) paper + sum_k c_k ink_k,   c_k >= 0,   sum_k c_k <= 1,
 //
@@ -13,6 +13,8 @@
 // area-average a render's encoded values; the separation reproduces the colour they see.
 // Under this model saturated colours are out of gamut (a full red needs magenta and yellow
 // each on the whole area): they get the nearest reproducible colour (least squares).
+// Transparent process inks (Mixing::overprint, cmyk) multiply where they overlap instead,
+// and their gamut holds the overprints: red, green and blue.
 
 #include <array>
 #include <span>
@@ -53,15 +55,37 @@ enum class SeparationModel {
   palette,
 };
 
+/// How inks that meet combine.
+enum class Mixing {
+  /// Dots side by side, opaque: the area-weighted mean above.
+  juxtapose,
+  /// Transparent process inks printed over one another (cmyk only): each ink lets through,
+  /// per channel, the share tau_kc = ink_kc / paper_c of the light, so where inks S overlap
+  /// the paper shows paper_c prod_{k in S} tau_kc (the multiply blend of PDF and SVG, in
+  /// encoded values). Each ink's dots come from its own sample and fall independently of
+  /// the others', so a region's colour is the mean over the Demichel weights, which factors:
+  ///   color_c = paper_c prod_k (1 - c_k d_kc),   d_kc = 1 - tau_kc,
+  /// with c_k the share of the area that ink k covers (overlaps welcome: magenta over yellow
+  /// is red). Black takes gcr of the grey component, c_K = gcr min_c (1 - t_c) / d_Kc with
+  /// t_c = color_c / paper_c; cyan, magenta and yellow then solve the three channels exactly
+  /// (Newton's method on the logarithms, from the ideal-ink solution). With inks that are
+  /// not ideal, where they cannot complete gcr's black, black moves to the nearest value
+  /// they can complete; colours outside the gamut keep gcr's black and clamp the rest to
+  /// [0, 1]. Every colour the inks print comes back (tests/sizing/separation_test.cpp).
+  overprint,
+};
+
 struct SeparationOptions {
   SeparationModel model = SeparationModel::palette;
+  Mixing mixing = Mixing::juxtapose;
   /// Grey-component replacement for cmyk, in [0, 1]: 0 the least black, 1 the most (black
   /// takes the whole grey component). Ignored by palette.
   double gcr = 1.0;
 };
 
 /// One coverage map per ink, in the order of `inks`: `maps[k][y * width + x]` in [0, 1], with
-/// sum_k maps[k][i] <= 1 + 1e-6 (float rounding) at every pixel.
+/// sum_k maps[k][i] <= 1 + 1e-6 (float rounding) at every pixel when juxtaposed. Overprinted
+/// inks are solved per pixel (the closed-form black and a few Newton steps need no table).
 ///
 /// Each colour is solved once: the solution at the nodes of a 33 x 33 x 33 grid over encoded
 /// RGB is computed first, and a pixel whose grid cell lies in one piece where the solution is
@@ -84,7 +108,8 @@ std::vector<double> separate_color(std::array<double, 3> color, std::span<const 
 
 /// The colour that `coverage` (one per ink) shows under the mixing model.
 std::array<double, 3> mix_inks(std::span<const double> coverage,
-                               std::span<const SeparationInk> inks, std::array<double, 3> paper);
+                               std::span<const SeparationInk> inks, std::array<double, 3> paper,
+                               Mixing mixing = Mixing::juxtapose);
 
 /// The area each ink's dots must cover so that the separation's shares show although the inks'
 /// dots overlap. Each ink is sampled on its own, so its dots fall independently of the other

@@ -43,6 +43,9 @@ enum class DotShape { circle, square };
 /// as a black-and-white style does; `cmyk` separates into four inks, cyan, magenta, yellow and
 /// black, with grey-component replacement; `palette` into any 1..16 inks by least squares.
 enum class Separation { none, cmyk, palette };
+/// How inks meet (colors.mixing): `juxtapose`, opaque dots side by side (pens); `overprint`,
+/// transparent process inks that multiply where they overlap (cmyk only).
+enum class Mixing { juxtapose, overprint };
 /// An ink of a colour style: its name (an SVG layer's label, a G-code file's suffix) and colour.
 struct Ink {
   std::string name;
@@ -66,6 +69,7 @@ std::string_view to_string(DotInk ink);
 std::string_view to_string(DotShape shape);
 std::string_view to_string(SvgMode mode);
 std::string_view to_string(Separation separation);
+std::string_view to_string(Mixing mixing);
 std::string_view to_string(GcodeOrigin origin);
 
 // The sections [tone] [density] [dots] [edges] [paper] [page] [sampling] [svg] become the
