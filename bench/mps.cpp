@@ -1,15 +1,15 @@
 // Figures of the maximal Poisson-disk sampler: interior density, speed against a Bridson
 // sampler, peak bytes per point, and points per second from 100k to 4M points.
 // The figures are for one thread; a last section shows the parallel wall time.
-// Usage: bench_mps [--quick]
+// Usage: bench_mps [--quick | --variable] (--variable: only the variable-radius sections)
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -24,6 +24,7 @@
 #include "stipple/sampling/checks.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
 #include "stipple/sampling/random.hpp"
+#include "stipple/sizing/gray_image.hpp"
 
 using namespace stipple;
 
@@ -38,8 +39,7 @@ double cpu_seconds() {
 }
 
 double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// Bridson 2007: active list, k = 30 tries in the annulus [r, 2r] around an active point.
@@ -116,8 +116,8 @@ Run run_mps(const SizingField& field, std::uint64_t seed) {
 Run run_mps_fresh(const SizingField& field, std::uint64_t seed) {
   const Domain d = field.domain();
   char command[256];
-  std::snprintf(command, sizeof command, "/proc/%d/exe --run %.17g %.17g %llu",
-                int(getpid()), d.width, d.height, static_cast<unsigned long long>(seed));
+  std::snprintf(command, sizeof command, "/proc/%d/exe --run %.17g %.17g %llu", int(getpid()),
+                d.width, d.height, static_cast<unsigned long long>(seed));
   FILE* pipe = popen(command, "r");
   Run r{};
   const bool ok = pipe && std::fscanf(pipe, "%zu %lf %lf %lf", &r.points, &r.seconds, &r.wall,
@@ -145,6 +145,7 @@ Run best_of(const SizingField& field, std::uint64_t seed, int runs, bool fresh) 
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool variable_only = argc > 1 && std::strcmp(argv[1], "--variable") == 0;
   if (argc == 5 && std::strcmp(argv[1], "--run") == 0) {  // one run, for run_mps_fresh
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     ConstantSizing field({std::atof(argv[2]), std::atof(argv[3])}, 1);
@@ -152,74 +153,79 @@ int main(int argc, char** argv) {
     std::printf("%zu %.17g %.17g %.17g\n", r.points, r.seconds, r.wall, r.bytes_per_point);
     return 0;
   }
-  auto one_thread = std::make_unique<tbb::global_control>(
-      tbb::global_control::max_allowed_parallelism, 1);
+  auto one_thread =
+      std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1);
   // In this process every array comes from the heap and stays there once freed, so that
   // repeated runs are warm at every size (glibc would unmap arrays of more than 32 MiB, and
   // only large runs would pay for fresh pages again).
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 
-  std::printf("== interior density, r = 1 (paper MPS: 0.70; RSA saturation 0.697)\n");
-  {
-    const double side = quick ? 150 : 400, band = 5;
-    ConstantSizing field({side, side}, 1);
-    double sum = 0, sum2 = 0;
-    const int seeds = quick ? 3 : 8;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      MpsOptions options;
-      options.seed = seed;
-      std::size_t inside = 0;
-      for (const Sample& s : maximal_poisson_disk_sample(field, options)) {
-        inside += s.x >= band && s.y >= band && s.x < side - band && s.y < side - band;
-      }
-      const double density = double(inside) / ((side - 2 * band) * (side - 2 * band));
-      sum += density, sum2 += density * density;
-    }
-    const double mean = sum / seeds;
-    std::printf("density N r^2 / area (interior): %.4f +- %.4f over %d seeds of %gx%g\n", mean,
-                std::sqrt(std::max(0.0, sum2 / seeds - mean * mean)), seeds, side, side);
-  }
-
-  std::printf("\n== speed, r = 1 on 1000 x 1000, one thread\n");
-  {
-    const double side = quick ? 400 : 1000;
-    ConstantSizing field({side, side}, 1);
-    const Run mps = run_mps(field, 1);
-    const double t0 = cpu_seconds();
-    const auto b = bridson({side, side}, 1, 1);
-    const double t1 = cpu_seconds();
-    const auto coverage = uncovered_power_vertices(b, {side, side});
-    std::printf("mps:     %zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak "
-                "bytes/point\n",
-                mps.points, mps.seconds, mps.wall, mps.points / mps.seconds, mps.bytes_per_point);
-    std::printf("bridson: %zu points in %.3f s CPU = %.0f points/s (30 tries, not maximal: %zu "
-                "uncovered power vertices)\n",
-                b.size(), t1 - t0, b.size() / (t1 - t0), coverage.uncovered);
-    std::printf("ratio mps/bridson time: %.2f\n", mps.seconds / (t1 - t0));
-  }
-
-  std::printf("\n== linearity, r = 1 (points/s should stay within 25%%; CPU time, best of 3 "
-              "at each size, each run in a new process as the command line runs; in brackets "
-              "the same in this one process, where every size reuses warm memory)\n");
-  {
-    std::vector<double> targets = {1e5, 1e6, 4e6};
-    if (quick) targets = {1e5, 4e5};
-    double first = 0, first_warm = 0;
-    for (double n : targets) {
-      const double side = std::sqrt(n / 0.70);
+  if (!variable_only) {
+    std::printf("== interior density, r = 1 (paper MPS: 0.70; RSA saturation 0.697)\n");
+    {
+      const double side = quick ? 150 : 400, band = 5;
       ConstantSizing field({side, side}, 1);
-      const Run run = best_of(field, 7, 3, true);
-      const Run warm = best_of(field, 7, 3, false);
-      const double rate = run.points / run.seconds, warm_rate = warm.points / warm.seconds;
-      if (first == 0) first = rate, first_warm = warm_rate;
-      std::printf("%8zu points: %.3f s CPU (%.3f s wall), %.0f points/s (%.2f of the first), "
-                  "%.1f bytes/point  [%.0f points/s, %.2f of the first]\n",
-                  run.points, run.seconds, run.wall, rate, rate / first, run.bytes_per_point,
-                  warm_rate, warm_rate / first_warm);
+      double sum = 0, sum2 = 0;
+      const int seeds = quick ? 3 : 8;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        MpsOptions options;
+        options.seed = seed;
+        std::size_t inside = 0;
+        for (const Sample& s : maximal_poisson_disk_sample(field, options)) {
+          inside += s.x >= band && s.y >= band && s.x < side - band && s.y < side - band;
+        }
+        const double density = double(inside) / ((side - 2 * band) * (side - 2 * band));
+        sum += density, sum2 += density * density;
+      }
+      const double mean = sum / seeds;
+      std::printf("density N r^2 / area (interior): %.4f +- %.4f over %d seeds of %gx%g\n", mean,
+                  std::sqrt(std::max(0.0, sum2 / seeds - mean * mean)), seeds, side, side);
+    }
+
+    std::printf("\n== speed, r = 1 on 1000 x 1000, one thread\n");
+    {
+      const double side = quick ? 400 : 1000;
+      ConstantSizing field({side, side}, 1);
+      const Run mps = run_mps(field, 1);
+      const double t0 = cpu_seconds();
+      const auto b = bridson({side, side}, 1, 1);
+      const double t1 = cpu_seconds();
+      const auto coverage = uncovered_power_vertices(b, {side, side});
+      std::printf(
+          "mps:     %zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak "
+          "bytes/point\n",
+          mps.points, mps.seconds, mps.wall, mps.points / mps.seconds, mps.bytes_per_point);
+      std::printf(
+          "bridson: %zu points in %.3f s CPU = %.0f points/s (30 tries, not maximal: %zu "
+          "uncovered power vertices)\n",
+          b.size(), t1 - t0, b.size() / (t1 - t0), coverage.uncovered);
+      std::printf("ratio mps/bridson time: %.2f\n", mps.seconds / (t1 - t0));
+    }
+
+    std::printf(
+        "\n== linearity, r = 1 (points/s should stay within 25%%; CPU time, best of 3 "
+        "at each size, each run in a new process as the command line runs; in brackets "
+        "the same in this one process, where every size reuses warm memory)\n");
+    {
+      std::vector<double> targets = {1e5, 1e6, 4e6};
+      if (quick) targets = {1e5, 4e5};
+      double first = 0, first_warm = 0;
+      for (double n : targets) {
+        const double side = std::sqrt(n / 0.70);
+        ConstantSizing field({side, side}, 1);
+        const Run run = best_of(field, 7, 3, true);
+        const Run warm = best_of(field, 7, 3, false);
+        const double rate = run.points / run.seconds, warm_rate = warm.points / warm.seconds;
+        if (first == 0) first = rate, first_warm = warm_rate;
+        std::printf(
+            "%8zu points: %.3f s CPU (%.3f s wall), %.0f points/s (%.2f of the first), "
+            "%.1f bytes/point  [%.0f points/s, %.2f of the first]\n",
+            run.points, run.seconds, run.wall, rate, rate / first, run.bytes_per_point, warm_rate,
+            warm_rate / first_warm);
+      }
     }
   }
-
   std::printf("\n== variable radius: r = sqrt2 (1 + 9 g^2) on a synthetic 1024 x 1024 photo\n");
   {
     const int n = quick ? 512 : 1024;
@@ -235,6 +241,45 @@ int main(int argc, char** argv) {
     std::printf("%zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak bytes/point\n",
                 run.points, run.seconds, run.wall, run.points / run.seconds, run.bytes_per_point);
   }
+  std::printf(
+      "\n== variable radius, photo: r = sqrt2 (1 + 5 g^2) (ratio 6) per pixel of "
+      "camera.png upscaled for about %s points, one thread, best of 3\n",
+      quick ? "250k" : "1M");
+  {
+    const auto photo =
+        sizing::load_gray_image(std::string(STIPPLE_SOURCE_DIR) + "/gallery/photos/camera.png");
+    const auto field_at = [&](int scale) {
+      // Bilinear upscaling, so that the radius changes smoothly from pixel to pixel as in a
+      // render of a large photo at rmin = one pixel's diagonal.
+      const int w = photo.width * scale, h = photo.height * scale;
+      std::vector<float> radii(std::size_t(w) * std::size_t(h));
+      for (int y = 0; y < h; ++y) {
+        const double fy = std::clamp((y + 0.5) / scale - 0.5, 0.0, photo.height - 1.0);
+        const int y0 = std::min(int(fy), photo.height - 2);
+        for (int x = 0; x < w; ++x) {
+          const double fx = std::clamp((x + 0.5) / scale - 0.5, 0.0, photo.width - 1.0);
+          const int x0 = std::min(int(fx), photo.width - 2);
+          const double tx = fx - x0, ty = fy - y0;
+          const double g = (1 - ty) * ((1 - tx) * photo.at(x0, y0) + tx * photo.at(x0 + 1, y0)) +
+                           ty * ((1 - tx) * photo.at(x0, y0 + 1) + tx * photo.at(x0 + 1, y0 + 1));
+          radii[std::size_t(y) * std::size_t(w) + std::size_t(x)] =
+              float(std::sqrt(2.0) * (1 + 5 * g * g));
+        }
+      }
+      return GridSizing(w, h, 1, 1, std::move(radii));
+    };
+    const double target = quick ? 2.5e5 : 1e6;
+    const double at_one = estimate_sample_count(field_at(1));
+    const int scale = std::max(1, int(std::lround(std::sqrt(target / at_one))));
+    const GridSizing field = field_at(scale);
+    const Run run = best_of(field, 5, 3, false);
+    std::printf(
+        "%d x %d px: %zu points in %.3f s CPU (%.3f s wall) = %.0f points/s, %.1f peak "
+        "bytes/point\n",
+        photo.width * scale, photo.height * scale, run.points, run.seconds, run.wall,
+        run.points / run.seconds, run.bytes_per_point);
+  }
+  if (variable_only) return 0;
   std::printf("\n== threads: r = 1, wall time (the same points whatever the thread count)\n");
   {
     const double n = quick ? 4e5 : 4e6;

@@ -7,14 +7,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <utility>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <tbb/parallel_for.h>
 
 #include "huge_page_allocator.hpp"
+#include "stipple/sampling/checks.hpp"
 #include "stipple/sampling/random.hpp"
 
 namespace stipple {
@@ -139,6 +140,7 @@ class Sampler {
   }
 
   std::vector<Sample> run() {
+    place_fixed();
     first_pass();
     refine_passes();
     // Nor is any scratch needed for the output.
@@ -148,8 +150,14 @@ class Sampler {
     std::vector<Sample> out;
     out.reserve(count_);
     advise_huge_pages(out.data(), count_ * sizeof(Sample));
+    auto fixed = fixed_cells_.begin();  // sorted: the fixed samples' cells are skipped
     for (std::size_t k = 0; k < cells_.size(); ++k) {
-      if (std::isfinite(cells_[k].x)) out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
+      if (!std::isfinite(cells_[k].x)) continue;
+      if (fixed != fixed_cells_.end() && *fixed == k) {
+        ++fixed;
+        continue;
+      }
+      out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
     }
     if (options_.progress) options_.progress(1.0);
     return out;
@@ -484,7 +492,30 @@ class Sampler {
     }
   }
 
+  /// Places options.fixed in the grid as samples of their own radii (a constant field's
+  /// tests take every radius as rmin, which is right for them: min(r, r_f) = rmin), and
+  /// marks the cells they leave nothing acceptable in. They are conflict-free and at least
+  /// rmin apart (the caller checked), so each has a cell of its own.
+  void place_fixed() {
+    for (const Sample& f : options_.fixed) {
+      const double r = kConstant ? rmin_ : f.r;
+      fixed_cells_.push_back(store(f.x, f.y, r));
+      mark_blocked_cells(f.x, f.y, r);
+    }
+    std::sort(fixed_cells_.begin(), fixed_cells_.end());
+  }
+
   void accept(double x, double y, double r) {
+    store(x, y, r);
+    ++count_;
+    ++dead_since_compaction_;
+    if ((count_ & 0xFFFF) == 0 && options_.progress) {
+      options_.progress(std::min(0.99, 0.95 * double(count_) / expected_));
+    }
+  }
+
+  /// Puts a sample in its cell (and a variable field's block list); returns the cell.
+  std::size_t store(double x, double y, double r) {
     const std::size_t cell = std::size_t(row_of(y)) * columns_ + column_of(x);
     // Two points of one cell are closer than its diagonal rmin: the conflict test has
     // already rejected a second sample in a cell.
@@ -499,11 +530,7 @@ class Sampler {
       block_entries_[block * block_side * block_side + block_count_[block]++] =
           static_cast<std::uint32_t>(cell);
     }
-    ++count_;
-    ++dead_since_compaction_;
-    if ((count_ & 0xFFFF) == 0 && options_.progress) {
-      options_.progress(std::min(0.99, 0.95 * double(count_) / expected_));
-    }
+    return cell;
   }
 
   /// Fetches the cache lines a conflict test around cell `cell` reads, ahead of time.
@@ -546,7 +573,9 @@ class Sampler {
     while (darts > 0 && !list.empty()) {
       const std::size_t live = list.size();
       const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(
-          darts, std::min<std::size_t>(live, std::max<std::size_t>(64, static_cast<std::size_t>(round_fraction_ * double(live))))));
+          darts, std::min<std::size_t>(
+                     live, std::max<std::size_t>(
+                               64, static_cast<std::size_t>(round_fraction_ * double(live))))));
       darts -= n;
       // Draw: the entry in the high half of the key, the draw order in the low half.
       // Where in its entry a dart lands is a hash of its draw number (a counter-based stream
@@ -679,8 +708,7 @@ class Sampler {
       // A conflict is closer than min(r_a, r_b) <= r_a: rows beyond a's own reach cannot
       // hold one (their window starts catch up when a later candidate needs them).
       const std::int64_t own =
-          kConstant ? reach
-                    : std::min(reach, std::int64_t(std::ceil(c[a].r * inverse_cell_)) + 1);
+          kConstant ? reach : std::min(reach, std::int64_t(std::ceil(c[a].r * inverse_cell_)) + 1);
       for (std::int64_t d = -own; d <= own; ++d) {
         if (row + d < 0 || row + d >= rows_) continue;
         const std::int64_t lo = key + d * columns - reach, hi = key + d * columns + reach;
@@ -713,8 +741,16 @@ class Sampler {
 
   /// Dart throwing into the background grid's cells.
   void first_pass() {
-    detail::HugeVector<std::uint32_t> active(cells_.size());
-    for (std::size_t k = 0; k < active.size(); ++k) active[k] = static_cast<std::uint32_t>(k);
+    // Every cell that the fixed samples left open (with none, every cell).
+    detail::HugeVector<std::uint32_t> active;
+    if (options_.fixed.empty()) {
+      active.resize(cells_.size());
+      for (std::size_t k = 0; k < active.size(); ++k) active[k] = static_cast<std::uint32_t>(k);
+    } else {
+      for (std::size_t k = 0; k < cells_.size(); ++k) {
+        if (cells_[k].x == empty_cell) active.push_back(static_cast<std::uint32_t>(k));
+      }
+    }
     const std::uint64_t darts =
         static_cast<std::uint64_t>(options_.darts_per_square * double(active.size())) + 1;
     round_fraction_ = 1.0 / 32;
@@ -841,9 +877,33 @@ class Sampler {
   detail::HugeVector<std::uint64_t> group_keys_;
   double round_fraction_ = 1.0 / 32;  // darts of a round per live entry
   std::size_t dead_since_compaction_ = 0;
-  std::size_t count_ = 0;
+  std::size_t count_ = 0;                 // samples accepted (the fixed ones not counted)
+  std::vector<std::size_t> fixed_cells_;  // the fixed samples' cells, sorted
   double expected_ = 1;
 };
+
+/// The preconditions of MpsOptions::fixed.
+void check_fixed(std::span<const Sample> fixed, const Domain& domain, double rmin) {
+  for (std::size_t k = 0; k < fixed.size(); ++k) {
+    const Sample& f = fixed[k];
+    const std::string which = "fixed sample " + std::to_string(k);
+    if (!(std::isfinite(f.x) && std::isfinite(f.y) && domain.contains(f.x, f.y))) {
+      throw InvalidArgument(which + " (" + std::to_string(f.x) + ", " + std::to_string(f.y) +
+                            ") is outside the domain");
+    }
+    if (!(std::isfinite(f.r) && f.r >= rmin)) {
+      throw InvalidArgument(which + " has radius " + std::to_string(f.r) +
+                            ", below the field's smallest radius " + std::to_string(rmin));
+    }
+  }
+  const auto conflicts = find_conflicts(fixed);
+  if (!conflicts.empty()) {
+    const auto [i, j] = conflicts.front();
+    throw InvalidArgument("fixed samples " + std::to_string(i) + " and " + std::to_string(j) +
+                          " conflict: closer than the smaller of their radii (" +
+                          std::to_string(conflicts.size()) + " such pairs)");
+  }
+}
 
 }  // namespace
 
@@ -869,6 +929,7 @@ std::vector<Sample> maximal_poisson_disk_sample(const SizingField& field,
                   options.max_points);
     throw InvalidArgument(message);
   }
+  check_fixed(options.fixed, domain, range.min);
   if (range.min == range.max) return Sampler<true>(field, options).run();
   return Sampler<false>(field, options).run();
 }

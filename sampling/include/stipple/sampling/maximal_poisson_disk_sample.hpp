@@ -15,6 +15,7 @@
 // two bit for bit), so the sample is the unbiased one of the sequential process.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "stipple/sampling/sizing_field.hpp"
@@ -31,18 +32,27 @@ struct MpsOptions {
   /// For tests: settle the darts of each round one by one in the order they were drawn (the
   /// plain sequential process) instead of by spatial groups. The output must not change.
   bool settle_in_draw_order = false;
+  /// Samples placed before any dart (e.g. another ink's dots), which the output completes to
+  /// a maximal sample: each new sample is conflict-free with them, and their disks count as
+  /// covering. They are not part of the output. Preconditions (InvalidArgument otherwise):
+  /// inside the closed domain, radii finite and >= field.global_range().min, and no two in
+  /// conflict (|x_i - x_j| < min(r_i, r_j)). The span must outlive the call.
+  std::span<const Sample> fixed;
   ProgressCallback progress;
 };
 
-/// Guarantees, each with its own test in tests/sampling/mps_test.cpp:
+/// Guarantees, each with its own test in tests/sampling/mps_test.cpp (with options.fixed, in
+/// tests/sampling/mps_fixed_test.cpp, for the union of the fixed samples and the output):
 ///  - conflict-free: |x_i - x_j| >= min(r_i, r_j) for every pair i != j;
 ///  - maximal: every point of the closed domain lies strictly inside some disk,
 ///    |p - x_i| < r_i (checked exactly with `uncovered_power_vertices`);
 ///  - inside: every sample lies in the closed domain;
-///  - radii: r_i == field.radius(x_i, y_i), hence within field.global_range();
-///  - reproducible: the output depends only on the field, the seed and darts_per_square.
+///  - radii: r_i == field.radius(x_i, y_i) for the output, hence within field.global_range();
+///  - reproducible: the output depends only on the field, the seed, darts_per_square and the
+///    fixed samples (in their order); with none it is the same as before they existed.
+/// The output is in row-major order of the background grid's cells (of side about rmin/√2).
 /// Throws InvalidArgument when the estimated count (`estimate_sample_count`) exceeds
-/// options.max_points.
+/// options.max_points, or when options.fixed breaks its preconditions.
 std::vector<Sample> maximal_poisson_disk_sample(const SizingField& field,
                                                 const MpsOptions& options = {});
 
