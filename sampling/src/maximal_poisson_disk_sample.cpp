@@ -108,35 +108,28 @@ class Sampler {
     }
     columns_ = std::max(1, static_cast<int>(nx));
     rows_ = std::max(1, static_cast<int>(ny));
-    cells_.assign(std::size_t(columns_) * rows_, Cell{empty_cell, 0});
+    cell_count_ = std::size_t(columns_) * std::size_t(rows_);
     // Rows and columns of cells that a conflict search reaches, plus one for rounding.
     reach_cells_ = static_cast<int>(std::ceil(rmax_ * inverse_cell_)) + 1;
-    if constexpr (!kConstant) {
-      radii_.assign(cells_.size(), 0);
-      block_columns_ = (columns_ + block_side - 1) / block_side;
-      const std::size_t blocks =
-          std::size_t(block_columns_) * std::size_t((rows_ + block_side - 1) / block_side);
-      block_count_.assign(blocks, 0);
-      block_entries_.resize(blocks * block_side * block_side);
-      // The smallest radius over each cell, for the "nothing can be added here" test.
-      cell_min_radius_.resize(cells_.size());
+    expected_ = std::max(1.0, estimate_sample_count(field));
+    if constexpr (kConstant) {
+      cells_.assign(cell_count_, Cell{empty_cell, 0});
+    } else {
+      slot_.assign(cell_count_, kOpen);
+      // The two markers' entries: infinitely far, radius 0, so they never conflict.
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      samples_.reserve(std::size_t(expected_ * 1.1) + options.fixed.size() + 2);
+      samples_.push_back({inf, inf, 0});
+      samples_.push_back({inf, inf, 0});
+      init_blocks();
+      // The smallest radius over each cell, for the "nothing can be added here" test; a
+      // GridSizing's is a float (a minimum of its floats), any other field's is asked for
+      // when needed (see cell_min_radius).
       if (grid_) {
+        cell_min_radius_.resize(cell_count_);
         grid_cell_min_radii();
-      } else {
-        for_each_chunk(
-            std::size_t(rows_),
-            [&](std::size_t, std::size_t begin, std::size_t end) {
-              for (std::size_t j = begin; j < end; ++j) {
-                for (int i = 0; i < columns_; ++i) {
-                  cell_min_radius_[j * columns_ + i] =
-                      range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
-                }
-              }
-            },
-            16);
       }
     }
-    expected_ = std::max(1.0, estimate_sample_count(field));
   }
 
   std::vector<Sample> run() {
@@ -146,18 +139,32 @@ class Sampler {
     // Nor is any scratch needed for the output.
     release_round_scratch();
     release(squares_);
+    if constexpr (!kConstant) {
+      release(cell_min_radius_);
+      release(block_start_);
+      release(block_count_);
+      release(block_entries_);
+    }
     // Row-major cell order: deterministic and spatially coherent for whatever comes next.
     std::vector<Sample> out;
     out.reserve(count_);
     advise_huge_pages(out.data(), count_ * sizeof(Sample));
-    auto fixed = fixed_cells_.begin();  // sorted: the fixed samples' cells are skipped
-    for (std::size_t k = 0; k < cells_.size(); ++k) {
-      if (!std::isfinite(cells_[k].x)) continue;
-      if (fixed != fixed_cells_.end() && *fixed == k) {
-        ++fixed;
-        continue;
+    if constexpr (kConstant) {
+      auto fixed = fixed_cells_.begin();  // sorted: the fixed samples' cells are skipped
+      for (std::size_t k = 0; k < cells_.size(); ++k) {
+        if (!std::isfinite(cells_[k].x)) continue;
+        if (fixed != fixed_cells_.end() && *fixed == k) {
+          ++fixed;
+          continue;
+        }
+        out.push_back({cells_[k].x, cells_[k].y, rmin_});
       }
-      out.push_back({cells_[k].x, cells_[k].y, radius_of(k)});
+    } else {
+      // The fixed samples are the first entries after the markers.
+      const std::size_t first_new = 2 + options_.fixed.size();
+      for (std::size_t k = 0; k < cell_count_; ++k) {
+        if (slot_[k] >= first_new) out.push_back(samples_[slot_[k]]);
+      }
     }
     if (options_.progress) options_.progress(1.0);
     return out;
@@ -228,6 +235,48 @@ class Sampler {
         16);
   }
 
+  std::size_t block_of(std::size_t cell) const {
+    const std::size_t column = cell % std::size_t(columns_), row = cell / std::size_t(columns_);
+    return (row / block_side) * std::size_t(block_columns_) + column / block_side;
+  }
+
+  /// Sizes each block's list by what the block can hold: its new samples lie in the block's
+  /// box clipped to the domain, each with a radius of at least rb, the field's smallest over
+  /// that box, so they are pairwise at least rb apart (smaller-disk criterion) and no two
+  /// share a square of side under rb / sqrt 2. So there are at most as many as such squares
+  /// that tile the box, plus the fixed samples in the block, and never more than its cells.
+  void init_blocks() {
+    block_columns_ = (columns_ + block_side - 1) / block_side;
+    const int block_rows = (rows_ + block_side - 1) / block_side;
+    const std::size_t blocks = std::size_t(block_columns_) * std::size_t(block_rows);
+    block_count_.assign(blocks, 0);
+    block_start_.assign(blocks + 1, 0);
+    for (const Sample& f : options_.fixed) {
+      ++block_start_[block_of(std::size_t(row_of(f.y)) * columns_ + column_of(f.x))];
+    }
+    for_each_chunk(
+        std::size_t(block_rows),
+        [&](std::size_t, std::size_t begin, std::size_t end) {
+          for (std::size_t bj = begin; bj < end; ++bj) {
+            const int j0 = int(bj) * block_side, j1 = std::min(rows_, j0 + block_side);
+            for (int bi = 0; bi < block_columns_; ++bi) {
+              const int i0 = bi * block_side, i1 = std::min(columns_, i0 + block_side);
+              const Box box = clipped_box(i0 * cell_, j0 * cell_, block_side * cell_);
+              const double side = range_of(box).min / std::sqrt(2.0) * (1 - 1e-9);
+              const double across = std::floor((box.x1 - box.x0) / side) + 1;
+              const double down = std::floor((box.y1 - box.y0) / side) + 1;
+              const double cells = double(i1 - i0) * double(j1 - j0);
+              std::uint32_t& n = block_start_[bj * std::size_t(block_columns_) + std::size_t(bi)];
+              n = std::uint32_t(std::min(cells, across * down + n));
+            }
+          }
+        },
+        16);
+    std::uint32_t sum = 0;
+    for (std::uint32_t& n : block_start_) sum += std::exchange(n, sum);
+    block_entries_.resize(sum);
+  }
+
   void release_round_scratch() {
     release(keys_);
     release(scratch_keys_);
@@ -238,12 +287,49 @@ class Sampler {
     release(chunk_candidates_);
   }
 
-  double radius_of(std::size_t cell) const {
+  /// A sample by its reference: a constant field's cell, else its index in samples_.
+  const auto& sample(std::size_t k) const {
+    if constexpr (kConstant) {
+      return cells_[k];
+    } else {
+      return samples_[k];
+    }
+  }
+  double radius_of(std::size_t k) const {
     if constexpr (kConstant) {
       return rmin_;
     } else {
-      return radii_[cell];
+      return samples_[k].r;
     }
+  }
+  /// The reference of what cell k holds; an open or covered cell gives one that never
+  /// passes a distance test (a constant field's empty cells have an infinite x, a variable
+  /// field's markers are entries at infinity of radius 0).
+  std::size_t ref_of_cell(std::size_t k) const {
+    if constexpr (kConstant) {
+      return k;
+    } else {
+      return slot_[k];
+    }
+  }
+  bool holds_sample(std::size_t k) const {
+    if constexpr (kConstant) {
+      return std::isfinite(cells_[k].x);
+    } else {
+      return slot_[k] >= kFirstSample;
+    }
+  }
+  bool is_open(std::size_t k) const {
+    if constexpr (kConstant) {
+      return cells_[k].x == empty_cell;
+    } else {
+      return slot_[k] == kOpen;
+    }
+  }
+  /// The field's smallest radius over cell (i, j) clipped to the domain.
+  double cell_min_radius(std::size_t k, int i, int j) const {
+    if (grid_) return cell_min_radius_[k];
+    return range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
   }
   // The field's range over a box; a GridSizing (every image field) by a direct, inline call.
   RadiusRange range_of(const Box& box) const {
@@ -295,10 +381,10 @@ class Sampler {
   /// every point of it.
   template <class Entry>
   bool dead(const Entry& e) const {
-    return cells_[cell_of(e)].x != empty_cell;
+    return !is_open(cell_of(e));
   }
 
-  /// Calls f(cell index) for every sample in the cells that the square of half-side `reach`
+  /// Calls f(reference) for every sample in the cells that the square of half-side `reach`
   /// around (x, y) meets, until f returns true; returns whether it did. A large reach (only a
   /// variable field has one) walks the per-block sample lists instead of every cell.
   template <class F>
@@ -309,7 +395,7 @@ class Sampler {
       for (int j = j0; j <= j1; ++j) {
         const std::size_t row = std::size_t(j) * columns_;
         for (int i = i0; i <= i1; ++i) {
-          if (std::isfinite(cells_[row + i].x) && f(row + i)) return true;
+          if (holds_sample(row + i) && f(ref_of_cell(row + i))) return true;
         }
       }
       return false;
@@ -317,7 +403,7 @@ class Sampler {
     for (int bj = j0 / block_side; bj <= j1 / block_side; ++bj) {
       for (int bi = i0 / block_side; bi <= i1 / block_side; ++bi) {
         const std::size_t block = std::size_t(bj) * block_columns_ + bi;
-        const std::uint32_t* entries = &block_entries_[block * block_side * block_side];
+        const std::uint32_t* entries = &block_entries_[block_start_[block]];
         for (unsigned k = 0; k < block_count_[block]; ++k) {
           if (f(entries[k])) return true;
         }
@@ -375,9 +461,9 @@ class Sampler {
       for (int j = j0; j <= j1; ++j) {
         const std::size_t row = std::size_t(j) * columns_;
         for (int i = i0; i <= i1; ++i) {
-          const Cell& c = cells_[row + i];
-          const double dx = c.x - x, dy = c.y - y;
-          const double m = std::min(r, radii_[row + i]);
+          const Sample& s = samples_[slot_[row + i]];
+          const double dx = s.x - x, dy = s.y - y;
+          const double m = std::min(r, s.r);
           hit |= dx * dx + dy * dy < m * m;
         }
         if (hit) return true;
@@ -385,9 +471,9 @@ class Sampler {
       return false;
     } else {
       return any_sample_near(x, y, r, [&](std::size_t k) {
-        const Cell& c = cells_[k];
-        const double dx = c.x - x, dy = c.y - y;
-        const double m = std::min(r, radii_[k]);
+        const Sample& s = samples_[k];
+        const double dx = s.x - x, dy = s.y - y;
+        const double m = std::min(r, s.r);
         return dx * dx + dy * dy < m * m;
       });
     }
@@ -435,16 +521,17 @@ class Sampler {
       for (int j = j0; j <= j1; ++j) {
         const std::size_t row = std::size_t(j) * columns_;
         for (int i = i0; i <= i1; ++i) {
-          const Cell& c = cells_[row + i];
+          const std::size_t k = ref_of_cell(row + i);
+          const auto& c = sample(k);
           const double dx = c.x - cx, dy = c.y - cy;
-          const double m = std::min(radius_of(row + i), rmin_here);
-          if (dx * dx + dy * dy < m * m) candidates.push_back(row + i);
+          const double m = std::min(radius_of(k), rmin_here);
+          if (dx * dx + dy * dy < m * m) candidates.push_back(k);
         }
       }
       return;
     }
     any_sample_near(cx, cy, rmin_here, [&](std::size_t k) {
-      const Cell& c = cells_[k];
+      const auto& c = sample(k);
       const double dx = c.x - cx, dy = c.y - cy;
       const double m = std::min(radius_of(k), rmin_here);
       if (dx * dx + dy * dy < m * m) candidates.push_back(k);
@@ -457,7 +544,7 @@ class Sampler {
   bool blocked_by_candidate(double x0, double y0, double x1, double y1, double rmin_here,
                             const std::vector<std::size_t>& candidates) const {
     for (std::size_t k : candidates) {
-      const Cell& c = cells_[k];
+      const auto& c = sample(k);
       // The farthest point of the box from the sample is a corner.
       const double dx = std::max(std::abs(c.x - x0), std::abs(c.x - x1));
       const double dy = std::max(std::abs(c.y - y0), std::abs(c.y - y1));
@@ -478,14 +565,21 @@ class Sampler {
       if (dy >= r) continue;
       const std::size_t row = std::size_t(j) * columns_;
       for (int i = i0; i <= i1; ++i) {
-        Cell& c = cells_[row + i];
-        if (c.x != empty_cell) continue;
+        if (!is_open(row + i)) continue;
         const double cx0 = i * cell_, cx1 = std::min(cx0 + cell_, domain_.width);
         const double dx = std::max(std::abs(x - cx0), std::abs(x - cx1));
         double m = r;
-        if constexpr (!kConstant) m = std::min(r, cell_min_radius_[row + i]);
+        if constexpr (!kConstant) {
+          // min(r, cell min) < r only matters inside r, so the cell's minimum is looked up
+          // only there (the outcome is the same).
+          if (dx * dx + dy * dy < m * m) m = std::min(r, cell_min_radius(row + i, i, j));
+        }
         if (dx * dx + dy * dy < m * m) {
-          c.x = covered_cell;
+          if constexpr (kConstant) {
+            cells_[row + i].x = covered_cell;
+          } else {
+            slot_[row + i] = kCovered;
+          }
           ++dead_since_compaction_;
         }
       }
@@ -519,16 +613,20 @@ class Sampler {
     const std::size_t cell = std::size_t(row_of(y)) * columns_ + column_of(x);
     // Two points of one cell are closer than its diagonal rmin: the conflict test has
     // already rejected a second sample in a cell.
-    if (std::isfinite(cells_[cell].x)) {
+    if (holds_sample(cell)) {
       throw std::logic_error("maximal_poisson_disk_sample: two samples in one cell");
     }
-    cells_[cell] = {x, y};
-    if constexpr (!kConstant) {
-      radii_[cell] = r;
-      const std::size_t column = cell % std::size_t(columns_), row = cell / std::size_t(columns_);
-      const std::size_t block = (row / block_side) * block_columns_ + column / block_side;
-      block_entries_[block * block_side * block_side + block_count_[block]++] =
-          static_cast<std::uint32_t>(cell);
+    if constexpr (kConstant) {
+      cells_[cell] = {x, y};
+    } else {
+      const auto k = static_cast<std::uint32_t>(samples_.size());
+      samples_.push_back({x, y, r});
+      slot_[cell] = k;
+      const std::size_t block = block_of(cell);
+      if (block_start_[block] + block_count_[block] >= block_start_[block + 1]) {
+        throw std::logic_error("maximal_poisson_disk_sample: a block's list is full");
+      }
+      block_entries_[block_start_[block] + block_count_[block]++] = k;
     }
     return cell;
   }
@@ -538,9 +636,13 @@ class Sampler {
     const int i = int(cell % std::uint32_t(columns_)), j = int(cell / std::uint32_t(columns_));
     const int i0 = std::max(0, i - 2);
     for (int jj = std::max(0, j - 2); jj <= std::min(rows_ - 1, j + 2); ++jj) {
-      const Cell* row = &cells_[std::size_t(jj) * columns_ + i0];
-      __builtin_prefetch(row);
-      __builtin_prefetch(row + 4);
+      if constexpr (kConstant) {
+        const Cell* row = &cells_[std::size_t(jj) * columns_ + i0];
+        __builtin_prefetch(row);
+        __builtin_prefetch(row + 4);
+      } else {
+        __builtin_prefetch(&slot_[std::size_t(jj) * columns_ + i0]);
+      }
     }
   }
 
@@ -744,11 +846,11 @@ class Sampler {
     // Every cell that the fixed samples left open (with none, every cell).
     detail::HugeVector<std::uint32_t> active;
     if (options_.fixed.empty()) {
-      active.resize(cells_.size());
+      active.resize(cell_count_);
       for (std::size_t k = 0; k < active.size(); ++k) active[k] = static_cast<std::uint32_t>(k);
     } else {
-      for (std::size_t k = 0; k < cells_.size(); ++k) {
-        if (cells_[k].x == empty_cell) active.push_back(static_cast<std::uint32_t>(k));
+      for (std::size_t k = 0; k < cell_count_; ++k) {
+        if (is_open(k)) active.push_back(static_cast<std::uint32_t>(k));
       }
     }
     const std::uint64_t darts =
@@ -758,10 +860,10 @@ class Sampler {
     // The survivors in row-major order.
     release(active);
     std::size_t live = 0;
-    for (const Cell& c : cells_) live += c.x == empty_cell;
+    for (std::size_t k = 0; k < cell_count_; ++k) live += is_open(k);
     squares_.reserve(live);
-    for (std::size_t k = 0; k < cells_.size(); ++k) {
-      if (cells_[k].x == empty_cell) squares_.push_back({std::uint32_t(k), 0, 0});
+    for (std::size_t k = 0; k < cell_count_; ++k) {
+      if (is_open(k)) squares_.push_back({std::uint32_t(k), 0, 0});
     }
   }
 
@@ -857,13 +959,20 @@ class Sampler {
   int columns_ = 0, rows_ = 0;
   int reach_cells_ = 0;
   Rng rng_;
-  detail::HugeVector<Cell> cells_;  // row-major; a sample, empty_cell or covered_cell in x
-  // Variable fields only: per cell, the sample's radius and the field's smallest radius; per
-  // block of block_side^2 cells, its samples (a cell holds one, so a block at most that many).
+  std::size_t cell_count_ = 0;
+  // Constant fields: row-major cells, each a sample, empty_cell or covered_cell in x.
+  detail::HugeVector<Cell> cells_;
+  // Variable fields: row-major cells, each kOpen, kCovered or its sample's index in samples_
+  // (where the two markers' entries come first, then the fixed samples, then the new ones);
+  // a GridSizing's smallest radius per cell; per block of block_side^2 cells, its samples,
+  // in a list as long as the block can hold (see init_blocks).
+  static constexpr std::uint32_t kOpen = 0, kCovered = 1, kFirstSample = 2;
+  detail::HugeVector<std::uint32_t> slot_;
+  detail::HugeVector<Sample> samples_;
+  detail::HugeVector<float> cell_min_radius_;
   static constexpr int block_side = 8;
-  detail::HugeVector<double> radii_;
-  detail::HugeVector<double> cell_min_radius_;
   int block_columns_ = 0;
+  std::vector<std::uint32_t> block_start_;  // per block, then the end
   std::vector<std::uint8_t> block_count_;
   detail::HugeVector<std::uint32_t> block_entries_;
   detail::HugeVector<CompactSquare> squares_;
@@ -878,7 +987,7 @@ class Sampler {
   double round_fraction_ = 1.0 / 32;  // darts of a round per live entry
   std::size_t dead_since_compaction_ = 0;
   std::size_t count_ = 0;                 // samples accepted (the fixed ones not counted)
-  std::vector<std::size_t> fixed_cells_;  // the fixed samples' cells, sorted
+  std::vector<std::size_t> fixed_cells_;  // constant fields: the fixed samples' cells, sorted
   double expected_ = 1;
 };
 
