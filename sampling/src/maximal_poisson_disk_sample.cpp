@@ -122,13 +122,7 @@ class Sampler {
       samples_.push_back({inf, inf, 0});
       samples_.push_back({inf, inf, 0});
       init_blocks();
-      // The smallest radius over each cell, for the "nothing can be added here" test; a
-      // GridSizing's is a float (a minimum of its floats), any other field's is asked for
-      // when needed (see cell_min_radius).
-      if (grid_) {
-        cell_min_radius_.resize(cell_count_);
-        grid_cell_min_radii();
-      }
+      if (grid_) grid_cell_spans();
     }
   }
 
@@ -140,7 +134,6 @@ class Sampler {
     release_round_scratch();
     release(squares_);
     if constexpr (!kConstant) {
-      release(cell_min_radius_);
       release(block_start_);
       release(block_count_);
       release(block_entries_);
@@ -200,39 +193,19 @@ class Sampler {
     return total;
   }
 
-  /// cell_min_radius_ for a GridSizing: the range query's smallest radius over each cell's
-  /// box (the same pixels, so the same value), as a minimum over the pixel rows each grid row
-  /// meets, then over the pixel columns each cell meets: a few reads per cell, not a query.
-  void grid_cell_min_radii() {
-    const auto columns = static_cast<std::size_t>(columns_);
-    std::vector<int> c0(columns), c1(columns);
+  /// For cell_min_radius of a GridSizing: the field's columns that each grid column's box
+  /// meets, and its rows that each grid row's box meets (the range query's cells).
+  void grid_cell_spans() {
+    field_columns_.resize(std::size_t(columns_));
     for (int i = 0; i < columns_; ++i) {
       const Box box = clipped_box(i * cell_, 0, cell_);
-      c0[std::size_t(i)] = grid_->column_of(box.x0);
-      c1[std::size_t(i)] = grid_->column_of(box.x1);
+      field_columns_[std::size_t(i)] = {grid_->column_of(box.x0), grid_->column_of(box.x1)};
     }
-    for_each_chunk(
-        std::size_t(rows_),
-        [&](std::size_t, std::size_t begin, std::size_t end) {
-          std::vector<float> column_min(std::size_t(grid_->columns()));
-          for (std::size_t j = begin; j < end; ++j) {
-            const Box box = clipped_box(0, double(j) * cell_, cell_);
-            const int r0 = grid_->row_of(box.y0), r1 = grid_->row_of(box.y1);
-            for (int c = 0; c < grid_->columns(); ++c) {
-              float m = grid_->cell_radius(c, r0);
-              for (int r = r0 + 1; r <= r1; ++r) m = std::min(m, grid_->cell_radius(c, r));
-              column_min[std::size_t(c)] = m;
-            }
-            for (int i = 0; i < columns_; ++i) {
-              float m = column_min[std::size_t(c0[std::size_t(i)])];
-              for (int c = c0[std::size_t(i)] + 1; c <= c1[std::size_t(i)]; ++c) {
-                m = std::min(m, column_min[std::size_t(c)]);
-              }
-              cell_min_radius_[j * std::size_t(columns_) + std::size_t(i)] = m;
-            }
-          }
-        },
-        16);
+    field_rows_.resize(std::size_t(rows_));
+    for (int j = 0; j < rows_; ++j) {
+      const Box box = clipped_box(0, double(j) * cell_, cell_);
+      field_rows_[std::size_t(j)] = {grid_->row_of(box.y0), grid_->row_of(box.y1)};
+    }
   }
 
   std::size_t block_of(std::size_t cell) const {
@@ -326,10 +299,18 @@ class Sampler {
       return slot_[k] == kOpen;
     }
   }
-  /// The field's smallest radius over cell (i, j) clipped to the domain.
-  double cell_min_radius(std::size_t k, int i, int j) const {
-    if (grid_) return cell_min_radius_[k];
-    return range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+  /// The field's smallest radius over cell (i, j) clipped to the domain, for the "nothing can
+  /// be added here" test: for a GridSizing, the minimum over the field cells the cell's box
+  /// meets (what the range query reads), without a query; any other field is asked.
+  double cell_min_radius(int i, int j) const {
+    if (!grid_) return range_of(clipped_box(i * cell_, double(j) * cell_, cell_)).min;
+    const auto [c0, c1] = field_columns_[std::size_t(i)];
+    const auto [r0, r1] = field_rows_[std::size_t(j)];
+    float m = grid_->cell_radius(c0, r0);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) m = std::min(m, grid_->cell_radius(c, r));
+    }
+    return m;
   }
   // The field's range over a box; a GridSizing (every image field) by a direct, inline call.
   RadiusRange range_of(const Box& box) const {
@@ -572,7 +553,7 @@ class Sampler {
         if constexpr (!kConstant) {
           // min(r, cell min) < r only matters inside r, so the cell's minimum is looked up
           // only there (the outcome is the same).
-          if (dx * dx + dy * dy < m * m) m = std::min(r, cell_min_radius(row + i, i, j));
+          if (dx * dx + dy * dy < m * m) m = std::min(r, cell_min_radius(i, j));
         }
         if (dx * dx + dy * dy < m * m) {
           if constexpr (kConstant) {
@@ -964,12 +945,12 @@ class Sampler {
   detail::HugeVector<Cell> cells_;
   // Variable fields: row-major cells, each kOpen, kCovered or its sample's index in samples_
   // (where the two markers' entries come first, then the fixed samples, then the new ones);
-  // a GridSizing's smallest radius per cell; per block of block_side^2 cells, its samples,
-  // in a list as long as the block can hold (see init_blocks).
+  // per block of block_side^2 cells, its samples, in a list as long as the block can hold
+  // (see init_blocks).
   static constexpr std::uint32_t kOpen = 0, kCovered = 1, kFirstSample = 2;
   detail::HugeVector<std::uint32_t> slot_;
   detail::HugeVector<Sample> samples_;
-  detail::HugeVector<float> cell_min_radius_;
+  std::vector<std::pair<int, int>> field_columns_, field_rows_;  // see grid_cell_spans
   static constexpr int block_side = 8;
   int block_columns_ = 0;
   std::vector<std::uint32_t> block_start_;  // per block, then the end
