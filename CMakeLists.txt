@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(STIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STIPPLE_BUILD_TESTS "Build the tests" ON)
 option(STIPPLE_BUILD_BENCH "Build the benchmarks" ON)
+option(STIPPLE_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; the fuzz preset)"
+       OFF)
 
 # Warnings for our own targets only (CGAL and friends are included as system headers).
 add_library(stipple_warnings INTERFACE)
@@ -47,4 +49,7 @@ if(STIPPLE_BUILD_TESTS)
 endif()
 if(STIPPLE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(STIPPLE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

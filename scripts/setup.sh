@@ -7,12 +7,14 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libopenimageio-dev openimageio-tools libopencv-dev libcairo2-dev libpng-dev zlib1g-dev
+  libjpeg62-turbo-dev libtiff-dev libwebp-dev
   libtomlplusplus-dev libcli11-dev libtbb-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 if [[ "${1:-}" == "--test" ]]; then
-  # Real consumers of the outputs used by the end-to-end tests.
-  packages+=(chromium poppler-utils inkscape)
+  # Real consumers of the outputs used by the end-to-end tests; clang with libFuzzer and the
+  # sanitizer runtimes for scripts/fuzz.sh.
+  packages+=(chromium poppler-utils inkscape clang libclang-rt-dev)
 fi
 
 missing=()

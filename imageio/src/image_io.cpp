@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <string>
 #include <system_error>
@@ -14,7 +15,10 @@
 #include <vector>
 
 #include "backend.hpp"
+#include "jpeg_reader.hpp"
 #include "png_reader.hpp"
+#include "tiff_reader.hpp"
+#include "webp_reader.hpp"
 
 namespace stipple::imageio {
 namespace fs = std::filesystem;
@@ -61,8 +65,8 @@ Plugin& plugin() {
                   (why ? why : "unknown error");
         return;
       }
-      auto entry = reinterpret_cast<StippleOiioBackendFunction>(
-          dlsym(handle, "stipple_oiio_backend"));
+      auto entry =
+          reinterpret_cast<StippleOiioBackendFunction>(dlsym(handle, "stipple_oiio_backend"));
       if (!entry) {
         p.error = "the OpenImageIO plugin " + file.string() + " has no stipple_oiio_backend";
         return;
@@ -71,8 +75,8 @@ Plugin& plugin() {
       loaded = true;
       return;
     }
-    p.error = "the OpenImageIO plugin libstipple_oiio.so is not installed (looked in " +
-              tried + ")";
+    p.error =
+        "the OpenImageIO plugin libstipple_oiio.so is not installed (looked in " + tried + ")";
   });
   return p;
 }
@@ -137,8 +141,7 @@ class QuietReader final : public ImageReader {
 
 }  // namespace
 
-std::unique_ptr<ImageReader> open_image_with_openimageio(const fs::path& path,
-                                                         std::string& error) {
+std::unique_ptr<ImageReader> open_image_with_openimageio(const fs::path& path, std::string& error) {
   const QuietStderr quiet;
   Plugin& p = plugin();
   if (!p.backend) {
@@ -150,12 +153,56 @@ std::unique_ptr<ImageReader> open_image_with_openimageio(const fs::path& path,
   return std::make_unique<QuietReader>(std::move(reader));
 }
 
+namespace {
+
+enum class Format { png, jpeg, tiff, webp, other };
+
+// By content, as OpenImageIO also falls back to: a photo named .jpeg, .JPG or .jfif is read
+// the same way.
+Format sniff(const fs::path& path) {
+  unsigned char b[12] = {};
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return Format::other;
+  const std::size_t n = std::fread(b, 1, sizeof b, f);
+  std::fclose(f);
+  if (n >= 8 && has_png_signature(path)) return Format::png;
+  if (n >= 2 && b[0] == 0xff && b[1] == 0xd8) return Format::jpeg;
+  if (n >= 4 && ((b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0) ||
+                 (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43)))) {
+    return Format::tiff;
+  }
+  if (n >= 12 && std::memcmp(b, "RIFF", 4) == 0 && std::memcmp(b + 8, "WEBP", 4) == 0) {
+    return Format::webp;
+  }
+  return Format::other;
+}
+
+}  // namespace
+
 std::unique_ptr<ImageReader> open_image(const fs::path& path, std::string& error) {
-  if (has_png_signature(path)) {
-    std::string png_error;
-    if (auto reader = open_png(path, png_error)) return reader;
-    if (!png_error.empty()) {
-      error = png_error;
+  std::unique_ptr<ImageReader> (*open_in_process)(const fs::path&, std::string&) = nullptr;
+  switch (sniff(path)) {
+    case Format::png:
+      open_in_process = open_png;
+      break;
+    case Format::jpeg:
+      open_in_process = open_jpeg;
+      break;
+    case Format::tiff:
+      open_in_process = open_tiff;
+      break;
+    case Format::webp:
+      open_in_process = open_webp;
+      break;
+    case Format::other:
+      break;
+  }
+  if (open_in_process) {
+    // A reader returns null without a reason for a file it leaves to OpenImageIO.
+    std::string reason;
+    if (auto reader = open_in_process(path, reason)) return reader;
+    if (!reason.empty()) {
+      error = reason;
       return nullptr;
     }
   }
@@ -196,6 +243,8 @@ bool write_image(const fs::path& path, const RasterFile& raster, std::string& er
   return p.backend->write(path, raster, error);
 }
 
-bool openimageio_loaded() { return loaded; }
+bool openimageio_loaded() {
+  return loaded;
+}
 
 }  // namespace stipple::imageio

@@ -13,7 +13,9 @@ namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
 
-std::string first_line(std::string s) { return s.substr(0, s.find('\n')); }
+std::string first_line(std::string s) {
+  return s.substr(0, s.find('\n'));
+}
 
 bool declares_linear(const OIIO::ImageSpec& spec, const std::string& format) {
   std::string cs = spec.get_string_attribute("oiio:ColorSpace");
@@ -38,8 +40,7 @@ class OiioReader final : public ImageReader {
     if (header_.alpha < 0 && (nc == 2 || nc == 4)) header_.alpha = nc - 1;  // unnamed alpha
     const std::string& f = header_.format;
     header_.straight_alpha = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0 ||
-                             f == "png" || f == "webp" || f == "bmp" || f == "targa" ||
-                             f == "gif";
+                             f == "png" || f == "webp" || f == "bmp" || f == "targa" || f == "gif";
     header_.linear = declares_linear(spec, f);
     header_.tiled = spec.tile_width > 0;
     header_.orientation = spec.get_int_attribute("Orientation", 1);
@@ -48,8 +49,7 @@ class OiioReader final : public ImageReader {
 
   const ImageHeader& header() const override { return header_; }
   bool read_rows(int y0, int y1, float* out) override {
-    return in_->read_scanlines(0, 0, y0, y1, 0, 0, header_.channels, OIIO::TypeDesc::FLOAT,
-                               out) &&
+    return in_->read_scanlines(0, 0, y0, y1, 0, 0, header_.channels, OIIO::TypeDesc::FLOAT, out) &&
            !in_->has_error();
   }
   bool read_all(float* out) override {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "stipple/imageio/image_io.hpp"
+#include "stipple/imageio/orientation.hpp"
 #include "stipple/metrics/tone_metric.hpp"
 
 namespace stipple::metrics::detail {
@@ -24,33 +25,12 @@ double linear_to_srgb(double l) {
 
 /// Turns stored pixels (rows as read, top-left first) into displayed ones.
 cv::Mat apply_exif_orientation(int orientation, const cv::Mat& stored) {
-  cv::Mat shown;
-  switch (orientation) {
-    case 2:
-      cv::flip(stored, shown, 1);
-      break;
-    case 3:
-      cv::flip(stored, shown, -1);
-      break;
-    case 4:
-      cv::flip(stored, shown, 0);
-      break;
-    case 5:
-      cv::transpose(stored, shown);
-      break;
-    case 6:
-      cv::rotate(stored, shown, cv::ROTATE_90_CLOCKWISE);
-      break;
-    case 7:
-      cv::transpose(stored, shown);
-      cv::flip(shown, shown, -1);
-      break;
-    case 8:
-      cv::rotate(stored, shown, cv::ROTATE_90_COUNTERCLOCKWISE);
-      break;
-    default:
-      return stored;
-  }
+  if (orientation <= 1 || orientation > 8) return stored;
+  int width = stored.cols, height = stored.rows;
+  imageio::oriented_size(orientation, width, height);
+  cv::Mat shown(height, width, stored.type());
+  imageio::orient_pixels(orientation, stored.channels(), stored.cols, stored.rows,
+                         stored.ptr<float>(), shown.ptr<float>());
   return shown;
 }
 

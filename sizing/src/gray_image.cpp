@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "stipple/imageio/image_io.hpp"
+#include "stipple/imageio/orientation.hpp"
 #include "stipple/sampling/types.hpp"
 
 namespace stipple::sizing {
@@ -22,61 +23,8 @@ double linear_to_srgb(double l) {
   return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
 }
 
-namespace {
-
-// apply_exif_orientation for `channels` values per pixel.
-void orient(int orientation, int channels, int& width, int& height, std::vector<float>& values) {
-  if (orientation <= 1 || orientation > 8) return;
-  const int w = width, h = height;
-  const bool swap = orientation >= 5;
-  const int ow = swap ? h : w, oh = swap ? w : h;
-  const std::size_t nc = std::size_t(channels);
-  std::vector<float> out(values.size());
-  for (int y = 0; y < oh; ++y) {
-    for (int x = 0; x < ow; ++x) {
-      // (sx, sy): the stored pixel shown at display position (x, y).
-      int sx = x, sy = y;
-      switch (orientation) {
-        case 2:
-          sx = w - 1 - x;
-          break;
-        case 3:
-          sx = w - 1 - x;
-          sy = h - 1 - y;
-          break;
-        case 4:
-          sy = h - 1 - y;
-          break;
-        case 5:
-          sx = y;
-          sy = x;
-          break;
-        case 6:
-          sx = y;
-          sy = h - 1 - x;
-          break;
-        case 7:
-          sx = w - 1 - y;
-          sy = h - 1 - x;
-          break;
-        case 8:
-          sx = w - 1 - y;
-          sy = x;
-          break;
-      }
-      const float* from = values.data() + (std::size_t(sy) * w + sx) * nc;
-      std::copy(from, from + nc, out.data() + (std::size_t(y) * ow + x) * nc);
-    }
-  }
-  values.swap(out);
-  width = ow;
-  height = oh;
-}
-
-}  // namespace
-
 void apply_exif_orientation(int orientation, int& width, int& height, std::vector<float>& values) {
-  orient(orientation, 1, width, height, values);
+  imageio::apply_exif_orientation(orientation, 1, width, height, values);
 }
 
 namespace {
@@ -284,7 +232,7 @@ RgbImage load_rgb_image(const fs::path& path, const std::array<double, 3>& paper
   image.width = w;
   image.height = h;
   image.values = std::move(rgb);
-  orient(orientation, 3, image.width, image.height, image.values);
+  imageio::apply_exif_orientation(orientation, 3, image.width, image.height, image.values);
   return image;
 }
 

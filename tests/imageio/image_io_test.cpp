@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "decode_support.hpp"
 #include "test_support.hpp"
 
 namespace stipple::imageio {
@@ -21,45 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-struct Decoded {
-  ImageHeader header;
-  std::vector<float> values;
-};
-
-Decoded decode(std::unique_ptr<ImageReader> in) {
-  EXPECT_TRUE(in);
-  Decoded d;
-  if (!in) return d;
-  d.header = in->header();
-  d.values.resize(std::size_t(d.header.width) * d.header.height * d.header.channels);
-  // Two strips, as the gray-image loader reads them.
-  const int half = d.header.height / 2;
-  const std::size_t row = std::size_t(d.header.width) * d.header.channels;
-  EXPECT_TRUE(in->read_rows(0, half, d.values.data())) << in->error();
-  EXPECT_TRUE(in->read_rows(half, d.header.height, d.values.data() + row * half)) << in->error();
-  return d;
-}
-
-void expect_same_decoding(const fs::path& file) {
-  std::string error;
-  auto fast = open_image(file, error);
-  ASSERT_TRUE(fast) << file << ": " << error;
-  const Decoded a = decode(std::move(fast));
-  const Decoded b = decode(open_image_with_openimageio(file, error));
-  EXPECT_EQ(a.header.width, b.header.width) << file;
-  EXPECT_EQ(a.header.height, b.header.height) << file;
-  EXPECT_EQ(a.header.channels, b.header.channels) << file;
-  EXPECT_EQ(a.header.alpha, b.header.alpha) << file;
-  EXPECT_EQ(a.header.straight_alpha, b.header.straight_alpha) << file;
-  EXPECT_EQ(a.header.linear, b.header.linear) << file;
-  EXPECT_EQ(a.header.orientation, b.header.orientation) << file;
-  EXPECT_EQ(a.header.format, b.header.format) << file;
-  ASSERT_EQ(a.values.size(), b.values.size()) << file;
-  std::size_t differing = 0;
-  for (std::size_t k = 0; k < a.values.size(); ++k) differing += a.values[k] != b.values[k];
-  EXPECT_EQ(differing, 0u) << file << ": " << differing << " of " << a.values.size()
-                           << " values differ";
-}
+using test_decode::expect_same_decoding;
 
 /// A PNG written with libpng itself: any color type and depth, optionally with a palette,
 /// transparency, a gAMA chunk or interlacing.
@@ -83,7 +46,8 @@ void write_png(const fs::path& path, const PngSpec& spec) {
                spec.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_color palette[16];
-  for (int k = 0; k < 16; ++k) palette[k] = {png_byte(k * 17), png_byte(255 - k * 9), png_byte(k * 5)};
+  for (int k = 0; k < 16; ++k)
+    palette[k] = {png_byte(k * 17), png_byte(255 - k * 9), png_byte(k * 5)};
   if (spec.color_type == PNG_COLOR_TYPE_PALETTE) png_set_PLTE(png, info, palette, 16);
   png_byte alphas[16];
   for (int k = 0; k < 16; ++k) alphas[k] = png_byte(255 - k * 13);
@@ -135,8 +99,8 @@ void write_png(const fs::path& path, const PngSpec& spec) {
 
 TEST(PngReader, GivesOpenImageIOsValuesForTheBundledPhotos) {
   int checked = 0;
-  for (const char* name : {"camera.png", "astronaut.png", "chelsea.png", "coffee.png",
-                           "coins.png", "horse.png", "text.png"}) {
+  for (const char* name : {"camera.png", "astronaut.png", "chelsea.png", "coffee.png", "coins.png",
+                           "horse.png", "text.png"}) {
     expect_same_decoding(test::shared_image(name));
     ++checked;
   }
@@ -237,25 +201,28 @@ TEST(ImageIo, DamagedFilesPrintNothing) {
 // Each test runs in its own process (gtest_discover_tests), so the plugin starts unloaded.
 TEST(ImageIo, OpenImageIOLoadsOnlyForFormatsThatNeedIt) {
   TempDir dir;
-  const fs::path png = dir.path() / "a.png", jpeg = dir.path() / "a.jpg";
+  const fs::path png = dir.path() / "a.png", jpeg = dir.path() / "a.jpg",
+                 bmp = dir.path() / "a.bmp";
   write_png(png, {16, 16, PNG_COLOR_TYPE_RGB, 8});
-  {
-    auto out = OIIO::ImageOutput::create(jpeg.string());
+  for (const fs::path& file : {jpeg, bmp}) {
+    auto out = OIIO::ImageOutput::create(file.string());
     ASSERT_TRUE(out);
     OIIO::ImageSpec spec(16, 16, 3, OIIO::TypeDesc::UINT8);
     std::vector<unsigned char> pixels(16 * 16 * 3, 128);
-    ASSERT_TRUE(out->open(jpeg.string(), spec));
+    ASSERT_TRUE(out->open(file.string(), spec));
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
     out->close();
   }
   std::string error;
   EXPECT_FALSE(openimageio_loaded());
-  auto a = open_image(png, error);
-  ASSERT_TRUE(a) << error;
-  EXPECT_FALSE(openimageio_loaded());
-  auto b = open_image(jpeg, error);
+  for (const fs::path& file : {png, jpeg}) {
+    auto in = open_image(file, error);
+    ASSERT_TRUE(in) << error;
+    EXPECT_FALSE(openimageio_loaded()) << file;
+  }
+  auto b = open_image(bmp, error);
   ASSERT_TRUE(b) << error;
-  EXPECT_EQ(b->header().format, "jpeg");
+  EXPECT_EQ(b->header().format, "bmp");
   EXPECT_TRUE(openimageio_loaded());
 }
 

@@ -1,7 +1,10 @@
 #pragma once
-// Raster files in and out. Reading: PNG in-process with libpng; every other format through
-// OpenImageIO, which is loaded on first use (see imageio/CMakeLists.txt for why). Writing
-// formats other than PNG and SVG/PDF (TIFF, JPEG, EXR, ...) goes through OpenImageIO too.
+// Raster files in and out. Reading: PNG, JPEG, TIFF and WebP in-process with libpng,
+// libjpeg-turbo, libtiff and libwebp, with OpenImageIO's values; every other format (and the
+// rare variants of those four that the in-process readers leave alone, such as animated WebP
+// or palette TIFF) through OpenImageIO, which is loaded on first use (see
+// imageio/CMakeLists.txt for why). Writing formats other than PNG and SVG/PDF (TIFF, JPEG,
+// EXR, ...) goes through OpenImageIO too.
 
 #include <cstdint>
 #include <filesystem>
@@ -15,7 +18,7 @@ namespace stipple::imageio {
 /// What a reader knows before reading pixels.
 struct ImageHeader {
   int width = 0, height = 0, depth = 1, channels = 0;
-  int alpha = -1;              // the alpha channel's index, or -1
+  int alpha = -1;               // the alpha channel's index, or -1
   bool straight_alpha = false;  // alpha not premultiplied into the color channels
   bool linear = false;          // the file declares linear color values (else sRGB-encoded)
   bool tiled = false;           // rows cannot be read in order cheaply: read it whole
@@ -73,8 +76,7 @@ struct RasterFile {
 };
 
 /// Writes `raster` to `path` through OpenImageIO; on failure returns false and sets `error`.
-bool write_image(const std::filesystem::path& path, const RasterFile& raster,
-                 std::string& error);
+bool write_image(const std::filesystem::path& path, const RasterFile& raster, std::string& error);
 
 /// Whether OpenImageIO has been loaded in this process (for tests of the lazy loading).
 bool openimageio_loaded();
