@@ -7,6 +7,8 @@
 #include <cstring>
 #include <vector>
 
+#include "exif.hpp"
+
 namespace stipple::imageio {
 namespace {
 
@@ -35,8 +37,7 @@ class PngReader final : public ImageReader {
     if (png_) png_destroy_read_struct(&png_, &info_, nullptr);
   }
 
-  /// False with error_ set for a damaged file; true with left_to_oiio_ for files this reader
-  /// does not take on.
+  /// False with error_ set for a damaged file.
   bool open(const std::filesystem::path& path) {
     file_.f = std::fopen(path.c_str(), "rb");
     if (!file_.f) {
@@ -52,11 +53,16 @@ class PngReader final : public ImageReader {
     png_read_info(png_, info_);
     const int color = png_get_color_type(png_, info_);
     const int bits = png_get_bit_depth(png_, info_);
-    if (png_get_interlace_type(png_, info_) != PNG_INTERLACE_NONE ||
-        png_get_valid(png_, info_, PNG_INFO_eXIf)) {
-      left_to_oiio_ = true;
-      return true;
+    // As OpenImageIO: the orientation of an eXIf chunk before the image data (a TIFF header
+    // and IFDs, without the "Exif\0\0" of JPEG).
+    png_uint_32 exif_size = 0;
+    png_bytep exif = nullptr;
+    if (png_get_eXIf_1(png_, info_, &exif_size, &exif) && exif) {
+      if (auto o = exif_orientation(exif, exif_size)) header_.orientation = *o;
     }
+    // An interlaced image is decoded whole on the first read (its passes cover every row).
+    interlaced_ = png_get_interlace_type(png_, info_) != PNG_INTERLACE_NONE;
+    if (interlaced_) png_set_interlace_handling(png_);
     // The transformations OpenImageIO's PNG reader asks for.
     if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png_);
     if (color == PNG_COLOR_TYPE_GRAY && bits < 8) png_set_expand_gray_1_2_4_to_8(png_);
@@ -83,7 +89,6 @@ class PngReader final : public ImageReader {
     return true;
   }
 
-  bool left_to_oiio() const { return left_to_oiio_; }
   std::string message() const { return error_.message; }
 
   const ImageHeader& header() const override { return header_; }
@@ -102,8 +107,19 @@ class PngReader final : public ImageReader {
   // Outside the function that calls setjmp, so that no local is live across the longjmp.
   [[gnu::noinline]] void decode_rows(int y0, int y1, float* out) {
     const std::size_t n = std::size_t(header_.width) * header_.channels;
+    if (interlaced_ && image_.empty()) {
+      const std::size_t row_bytes = row_.size();
+      image_.resize(row_bytes * std::size_t(header_.height));
+      rows_.resize(std::size_t(header_.height));
+      for (std::size_t y = 0; y < rows_.size(); ++y) rows_[y] = image_.data() + y * row_bytes;
+      png_read_image(png_, rows_.data());
+    }
     for (int y = y0; y < y1; ++y, out += n) {
-      png_read_row(png_, row_.data(), nullptr);
+      if (interlaced_) {
+        std::memcpy(row_.data(), image_.data() + std::size_t(y) * row_.size(), row_.size());
+      } else {
+        png_read_row(png_, row_.data(), nullptr);
+      }
       if (sixteen_) {
         for (std::size_t k = 0; k < n; ++k) {
           std::uint16_t v;
@@ -122,8 +138,10 @@ class PngReader final : public ImageReader {
   ErrorState error_;
   ImageHeader header_;
   bool sixteen_ = false;
-  bool left_to_oiio_ = false;
+  bool interlaced_ = false;
   std::vector<unsigned char> row_;
+  std::vector<unsigned char> image_;  // an interlaced image, decoded whole
+  std::vector<png_bytep> rows_;       // into these rows (a member: png_read_image may longjmp)
 };
 
 }  // namespace
@@ -141,7 +159,6 @@ std::unique_ptr<ImageReader> open_png(const std::filesystem::path& path, std::st
     error = reader->message().empty() ? "not a readable PNG file" : reader->message();
     return nullptr;
   }
-  if (reader->left_to_oiio()) return nullptr;
   return reader;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // PNG read in-process with libpng, with the same values and header as OpenImageIO's reader
-// (tests/imageio compares the two). Files it does not take on are left to OpenImageIO.
+// (tests/imageio compares the two), including the orientation of an eXIf chunk.
 
 #include <cstdio>
 #include <filesystem>
@@ -14,8 +14,8 @@ namespace stipple::imageio {
 /// Whether the file starts with the PNG signature.
 bool has_png_signature(const std::filesystem::path& path);
 
-/// A reader for a PNG file, or null when this reader leaves the file to OpenImageIO
-/// (interlaced, or with an EXIF chunk), or null with `error` set when the file is damaged.
+/// A reader for a PNG file (interlaced ones are decoded whole on the first read), or null
+/// with `error` set when the file is damaged.
 std::unique_ptr<ImageReader> open_png(const std::filesystem::path& path, std::string& error);
 
 }  // namespace stipple::imageio

@@ -2,6 +2,7 @@
 // value for value, and must not load OpenImageIO.
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <algorithm>
 #include <string>
@@ -134,6 +135,50 @@ TEST(JpegReader, OrientationComesFromExifAndXmp) {
   in = open_image(file, error);
   ASSERT_TRUE(in) << error;
   EXPECT_EQ(in->header().orientation, 8);
+}
+
+/// An RGB PNG with an eXIf chunk (a bare TIFF header and IFD) before the image data, or
+/// interlaced.
+void write_png_with_exif(const fs::path& path, const std::string& exif, bool interlaced) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_TRUE(f);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  ASSERT_FALSE(setjmp(png_jmpbuf(png)));
+  png_init_io(png, f);
+  const int w = 13, h = 9;
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB,
+               interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  std::string exif_copy = exif;
+  if (!exif.empty()) {
+    png_set_eXIf_1(png, info, png_uint_32(exif_copy.size()),
+                   reinterpret_cast<png_bytep>(exif_copy.data()));
+  }
+  png_write_info(png, info);
+  const auto samples = test_samples(w, h, 3, 255);
+  std::vector<std::vector<png_byte>> rows(h, std::vector<png_byte>(w * 3));
+  std::vector<png_bytep> pointers;
+  for (int y = 0; y < h; ++y) {
+    for (int k = 0; k < w * 3; ++k) rows[y][k] = png_byte(samples[std::size_t(y) * w * 3 + k]);
+    pointers.push_back(rows[y].data());
+  }
+  png_write_image(png, pointers.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+}
+
+TEST(PngReader, ReadsExifOrientationAndInterlacedFilesAsOpenImageIO) {
+  TempDir dir;
+  std::vector<fs::path> files;
+  for (int o = 1; o <= 8; ++o) {
+    files.push_back(dir / ("exif" + std::to_string(o) + ".png"));
+    write_png_with_exif(files.back(), exif_block(o, o % 2 == 1, false), o == 4);
+  }
+  files.push_back(dir / "interlaced.png");
+  write_png_with_exif(files.back(), "", true);
+  expect_in_process_and_same(files, "png");
 }
 
 TEST(TiffReader, GivesOpenImageIOsValuesForEveryLayout) {
