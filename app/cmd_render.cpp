@@ -1,6 +1,11 @@
 // stipple render: a photo to stipple art (paper Figure 1) in PNG/TIFF/..., SVG and PDF, all
 // from one sampling, the format of each output chosen by its extension.
 //
+// Several photos make a batch: each -o (and --points) is a pattern (output_pattern.hpp)
+// expanded per photo, and photos are rendered side by side, a few at a time. A photo that
+// fails is reported on its line and the others still finish; each photo's files are the
+// bytes that rendering it alone gives.
+//
 // Settings come from a style preset (--style, default paper), then --set key=value, then
 // render's own flags, later ones winning. The flags that have a style key (--seed, --dpi,
 // --ink, ...) become assignments to it, so the style every output records is the one drawn.
@@ -8,18 +13,26 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
+#include "batch_progress.hpp"
 #include "command.hpp"
+#include "output_pattern.hpp"
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "render_style.hpp"
@@ -39,9 +52,10 @@ namespace fs = std::filesystem;
 using pipeline::RenderSettings;
 
 struct RenderArgs {
-  std::string input;
-  std::vector<std::string> outputs;
-  std::string points;
+  std::vector<std::string> inputs;
+  std::vector<std::string> outputs;  // patterns
+  std::string points;                // a pattern, or empty
+  unsigned jobs = 0;                 // photos at once; 0: one per thread, at most 4
   std::string style;
   std::vector<std::string> sets;
   /// Render's flags that have a style key, in command-line order of their definition: the
@@ -52,6 +66,16 @@ struct RenderArgs {
   bool paper_tone = false;
   bool quiet = false, verbose = false;
 };
+
+// printf into a std::string.
+[[gnu::format(printf, 2, 3)]] void append(std::string& out, const char* format, ...) {
+  char text[512];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  out += text;
+}
 
 std::string number(double value) {
   char text[40];
@@ -145,9 +169,9 @@ CommandError usage_error(const pipeline::SettingsError& e) {
 }
 
 pipeline::RenderResult render(const fs::path& input, const RenderSettings& settings,
-                              ProgressBar& progress) {
+                              const pipeline::StageProgress& progress) {
   try {
-    return pipeline::render_photo(input, settings, progress.stage_callback());
+    return pipeline::render_photo(input, settings, progress);
   } catch (const pipeline::SettingsError& e) {
     throw usage_error(e);
   } catch (const pipeline::TooManyDots& e) {
@@ -195,28 +219,109 @@ void check_output(const fs::path& path, bool is_points) {
                        path.string() + ": folder " + folder.string() + " is not writable");
 }
 
-int run_render(RenderArgs& args) {
-  const styles::Style style = effective_style(args);
-  RenderSettings base = args.settings;
-  base.match_tone = !args.paper_tone;
-  const RenderSettings s = pipeline::settings_from_style(style, base);
-  for (const auto& out : args.outputs) check_output(out, false);
-  if (!args.points.empty()) check_output(args.points, true);
+// One photo of the command and the files it writes.
+struct PhotoJob {
+  fs::path input;
+  std::vector<fs::path> outputs;
+  fs::path points;  // empty: none
+};
 
+// Where a path leads, for telling whether two names are one file: symbolic links of the
+// existing part resolved, "." and ".." removed.
+fs::path file_identity(const fs::path& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  if (ec) absolute = path;
+  fs::path resolved = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : resolved;
+}
+
+// The photos' files from the patterns. Throws CommandError(exit_usage) when several photos
+// share a pattern without a placeholder, when two outputs are one file (of two photos, or
+// of one photo twice) or when an output is one of the photos; then nothing has been read.
+std::vector<PhotoJob> plan_jobs(const RenderArgs& args) {
+  std::vector<OutputPattern> patterns;
+  for (const auto& text : args.outputs) patterns.emplace_back("-o", text);
+  std::optional<OutputPattern> points;
+  if (!args.points.empty()) points.emplace("--points", args.points);
+  if (args.inputs.size() > 1) {
+    auto require_placeholder = [](const OutputPattern& pattern) {
+      if (!pattern.has_placeholder()) {
+        throw CommandError(exit_usage,
+                           pattern.option() + " " + pattern.text() +
+                               ": several photos would all be written to this one file; use a "
+                               "placeholder ({stem}, {name} or {dir}), e.g. out/{stem}.svg");
+      }
+    };
+    for (const auto& pattern : patterns) require_placeholder(pattern);
+    if (points) require_placeholder(*points);
+  }
+
+  struct Claim {
+    std::size_t photo;
+    std::string what;  // "-o PATTERN", "--points PATTERN" or "" for a photo itself
+  };
+  std::map<fs::path, Claim> claims;
+  std::vector<PhotoJob> jobs;
+  for (std::size_t i = 0; i < args.inputs.size(); ++i) {
+    claims.try_emplace(file_identity(args.inputs[i]), Claim{i, ""});
+  }
+  auto claim = [&](std::size_t i, const fs::path& file, const OutputPattern& pattern) {
+    const std::string what = pattern.option() + " " + pattern.text();
+    const auto [at, fresh] = claims.try_emplace(file_identity(file), Claim{i, what});
+    if (fresh) return;
+    const Claim& other = at->second;
+    const std::string& input = args.inputs[i];
+    if (other.what.empty()) {
+      throw CommandError(exit_usage, file.string() + " (" + what + " for " + input +
+                                         "): would overwrite the photo " +
+                                         args.inputs[other.photo]);
+    }
+    if (other.photo == i) {
+      throw CommandError(exit_usage, file.string() + ": written twice for " + input + " (" +
+                                         other.what + " and " + what + ")");
+    }
+    throw CommandError(exit_usage, file.string() + ": the output of both " +
+                                       args.inputs[other.photo] + " and " + input + " (" + what +
+                                       "); tell them apart with {name} or {dir}");
+  };
+  for (std::size_t i = 0; i < args.inputs.size(); ++i) {
+    PhotoJob job;
+    job.input = args.inputs[i];
+    for (const auto& pattern : patterns) {
+      job.outputs.push_back(pattern.expand(job.input));
+      claim(i, job.outputs.back(), pattern);
+    }
+    if (points) {
+      job.points = points->expand(job.input);
+      claim(i, job.points, *points);
+    }
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+// Renders one photo and writes its files: what the photo prints, and its times.
+struct PhotoDone {
+  pipeline::RenderResult result;
+  double seconds = 0;
+};
+
+PhotoDone render_job(const PhotoJob& job, const RenderSettings& s,
+                     const pipeline::StageProgress& progress, std::size_t writers) {
   const auto start = std::chrono::steady_clock::now();
-  ProgressBar progress(!args.quiet);
   RenderSettings recorded = s;
   // What the style does not hold, so that the outputs alone repeat the render.
-  recorded.metadata.emplace_back("stipple:input", fs::path(args.input).filename().string());
+  recorded.metadata.emplace_back("stipple:input", job.input.filename().string());
   recorded.metadata.emplace_back("stipple:resolution", std::to_string(s.resolution));
   if (s.rmin > 0) recorded.metadata.emplace_back("stipple:rmin", number(s.rmin));
   if (!s.match_tone) recorded.metadata.emplace_back("stipple:tone-matching", "off");
-  pipeline::RenderResult result = render(args.input, recorded, progress);
+  PhotoDone done{render(job.input, recorded, progress)};
+  pipeline::RenderResult& result = done.result;
 
-  progress.stage("writing");
+  progress("writing", 0.0);
   auto write_start = std::chrono::steady_clock::now();
-  std::vector<fs::path> outputs;
-  for (const fs::path target : args.outputs) {
+  for (const fs::path& target : job.outputs) {
     if (renderer::output_format(target) == renderer::OutputFormat::raster) {
       const auto raster = renderer::raster_size(result.page);
       if (std::uint64_t(raster.width) * raster.height > renderer::max_raster_pixels) {
@@ -226,50 +331,139 @@ int run_render(RenderArgs& args) {
                                            " pixels is too large; lower --dpi or --size");
       }
     }
-    outputs.push_back(target);
   }
-  // One writer a core (--threads); renderer::OutputError maps to exit_output in main.
-  renderer::write_outputs(
-      result.drawing, result.page, result.outputs(), outputs,
-      std::max<std::size_t>(
-          1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
-  progress.update(double(args.outputs.size()) / double(args.outputs.size() + 1));
-  if (!args.points.empty()) write_points_file(args.points, result.samples, result.sample_inks);
-  result.times.write =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+  // renderer::OutputError maps to exit_output (describe_failure).
+  renderer::write_outputs(result.drawing, result.page, result.outputs(), job.outputs, writers);
+  progress("writing", double(job.outputs.size()) / double(job.outputs.size() + 1));
+  if (!job.points.empty()) write_points_file(job.points, result.samples, result.sample_inks);
+  const auto end = std::chrono::steady_clock::now();
+  result.times.write = std::chrono::duration<double>(end - write_start).count();
+  progress("writing", 1.0);
+  done.seconds = std::chrono::duration<double>(end - start).count();
+  return done;
+}
+
+// What a rendered photo prints: the summary, the inks of a colour style, and with
+// --verbose the stage times; each line starting with `prefix`.
+std::string summary(const RenderArgs& args, const styles::Style& style, const PhotoDone& done,
+                    const std::string& prefix) {
+  const pipeline::RenderResult& result = done.result;
+  std::string text = prefix;
+  const double sifted =
+      result.sampled ? 100.0 * (1.0 - double(result.samples.size()) / result.sampled) : 0.0;
+  append(text, "%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n",
+         result.drawing.dots.size(),
+         style.sampling.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) + "% from " +
+                                std::to_string(result.sampled))
+                                   .c_str()
+                             : "not sifted",
+         result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
+         style.name.c_str(), done.seconds);
+  if (!result.sample_inks.empty()) {  // a colour style: each ink, and how much inks overlap
+    std::string inks;
+    for (std::size_t k = 0; k < result.drawing.inks.size(); ++k) {
+      inks += (k ? ", " : "") + result.drawing.inks[k].name + " " +
+              std::to_string(k < result.overlap.dots.size() ? result.overlap.dots[k] : 0);
+    }
+    text += prefix;
+    append(text, "inks: %s; %.0f%% of the dots overlap another ink's\n", inks.c_str(),
+           100.0 * result.overlap.fraction());
+  }
+  if (args.verbose) {
+    const pipeline::StageTimes& t = result.times;
+    text += prefix;
+    append(text,
+           "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
+           "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
+           result.image_width, result.image_height, result.rmin, t.load, t.field, t.sample, t.sift,
+           t.edges, t.write);
+  }
+  return text;
+}
+
+// A photo's failure in a batch names the photo, unless its message starts with it already.
+std::string name_photo(const std::string& line, const fs::path& input) {
+  for (const std::string head : {"stipple: error: ", "stipple: internal error: "}) {
+    if (line.rfind(head, 0) != 0) continue;
+    const std::string what = line.substr(head.size());
+    if (what.rfind(input.string() + ":", 0) == 0) return line;
+    return head + input.string() + ": " + what;
+  }
+  return line;
+}
+
+int run_batch(const RenderArgs& args, const styles::Style& style, const RenderSettings& s,
+              const std::vector<PhotoJob>& jobs, std::size_t threads) {
+  const auto start = std::chrono::steady_clock::now();
+  // At most `lanes` renders are resident at once; each lane takes the next photo when its
+  // own is written. The thread count still bounds how many run at the same moment.
+  const std::size_t lanes =
+      std::min(jobs.size(), args.jobs ? std::size_t(args.jobs) : std::min<std::size_t>(threads, 4));
+  BatchProgress progress(jobs.size(), !args.quiet);
+  std::vector<int> codes(jobs.size(), exit_ok);
+  std::atomic<std::size_t> next{0}, busy_lanes{lanes};
+
+  auto render_photo = [&](std::size_t i) {
+    const PhotoJob& job = jobs[i];
+    progress.started(i, job.input.filename().string());
+    try {
+      // The writers share the threads with the other lanes still at work.
+      const std::size_t writers =
+          std::max<std::size_t>(1, threads / std::max<std::size_t>(1, busy_lanes));
+      const PhotoDone done = render_job(
+          job, s, [&](std::string_view stage, double f) { progress.stage(i, stage, f); }, writers);
+      if (!args.quiet) progress.print_out(summary(args, style, done, job.input.string() + ": "));
+    } catch (...) {
+      const Failure failure = describe_failure(std::current_exception());
+      codes[i] = failure.code;
+      progress.print_error(name_photo(failure.line, job.input));
+    }
+    progress.finished(i);
+  };
+  auto lane = [&] {
+    for (std::size_t i; (i = next++) < jobs.size();) {
+      // A thread waiting inside this render's parallel loops takes only this render's tasks,
+      // never another photo's whole render, so that no more than `lanes` are resident and
+      // each photo finishes as soon as its own work is done.
+      tbb::this_task_arena::isolate([&] { render_photo(i); });
+    }
+    --busy_lanes;
+  };
+  tbb::task_group group;
+  for (std::size_t k = 0; k < lanes; ++k) group.run(lane);
+  group.wait();
   progress.finish();
 
+  const auto failed = std::size_t(
+      std::count_if(codes.begin(), codes.end(), [](int code) { return code != exit_ok; }));
   if (!args.quiet) {
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double sifted =
-        result.sampled ? 100.0 * (1.0 - double(result.samples.size()) / result.sampled) : 0.0;
-    std::printf("%zu dots (%s), %zu edge strokes, %.0f x %.0f mm, style %s, %.2f s\n",
-                result.drawing.dots.size(),
-                s.style.sampling.sift ? ("sifted " + std::to_string(int(std::lround(sifted))) +
-                                         "% from " + std::to_string(result.sampled))
-                                            .c_str()
-                                      : "not sifted",
-                result.drawing.strokes.size(), result.page.width_mm, result.page.height_mm,
-                style.name.c_str(), total);
-    if (!result.sample_inks.empty()) {  // a colour style: each ink, and how much inks overlap
-      std::string inks;
-      for (std::size_t k = 0; k < result.drawing.inks.size(); ++k) {
-        inks += (k ? ", " : "") + result.drawing.inks[k].name + " " +
-                std::to_string(k < result.overlap.dots.size() ? result.overlap.dots[k] : 0);
-      }
-      std::printf("inks: %s; %.0f%% of the dots overlap another ink's\n", inks.c_str(),
-                  100.0 * result.overlap.fraction());
-    }
-    if (args.verbose) {
-      const pipeline::StageTimes& t = result.times;
-      std::printf(
-          "image %d x %d px, rmin %.3g px; stages (s): load %.3f, field %.3f, sample "
-          "%.3f, sift %.3f, edges+order %.3f, write %.3f\n",
-          result.image_width, result.image_height, result.rmin, t.load, t.field, t.sample, t.sift,
-          t.edges, t.write);
-    }
+    std::printf("rendered %zu of %zu photos, %zu failed, %.1f s\n", jobs.size() - failed,
+                jobs.size(), failed,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
+  return failed ? exit_batch_failed : exit_ok;
+}
+
+int run_render(RenderArgs& args) {
+  const styles::Style style = effective_style(args);
+  RenderSettings base = args.settings;
+  base.match_tone = !args.paper_tone;
+  const RenderSettings s = pipeline::settings_from_style(style, base);
+  const std::vector<PhotoJob> jobs = plan_jobs(args);
+  // Every output of every photo is checked before any work.
+  for (const PhotoJob& job : jobs) {
+    for (const auto& out : job.outputs) check_output(out, false);
+    if (!job.points.empty()) check_output(job.points, true);
+  }
+  const std::size_t threads = std::max<std::size_t>(
+      1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  if (jobs.size() > 1) return run_batch(args, style, s, jobs, threads);
+
+  ProgressBar progress(!args.quiet);
+  // One writer a core (--threads).
+  const PhotoDone done = render_job(jobs.front(), s, progress.stage_callback(), threads);
+  progress.finish();
+  if (!args.quiet) std::fputs(summary(args, style, done, "").c_str(), stdout);
   return exit_ok;
 }
 
@@ -286,12 +480,21 @@ const CommandRegistration registration{Command{
           return option->count() ? make(style) : std::vector<std::string>{};
         });
       };
-      sub.add_option("input", args->input, "Photo (any format OpenImageIO reads)")->required();
-      sub.add_option("-o,--output", args->outputs,
-                     "Output file; repeat for several (format from the extension)")
+      sub.add_option("input", args->inputs,
+                     "Photos (any format OpenImageIO reads); several make a batch")
           ->required();
+      sub.add_option("-o,--output", args->outputs,
+                     "Output file; repeat for several (format from the extension). With "
+                     "several photos a pattern: {stem}, {name}, {dir} of each photo")
+          ->required()
+          ->allow_extra_args(false);
       sub.add_option("--points", args->points,
-                     "Also write the final dots as a points file (input-pixel coordinates)");
+                     "Also write the final dots as a points file (input-pixel coordinates); a "
+                     "pattern like -o");
+      sub.add_option("-j,--jobs", args->jobs,
+                     "Photos of a batch rendered at once, each holding its own memory "
+                     "(default: one per thread, at most 4)")
+          ->check(CLI::Range(1u, 1024u));
       sub.add_option("--style", args->style,
                      "Style preset: a bundled name (see `stipple styles`) or a .toml file; "
                      "default " +
@@ -380,7 +583,12 @@ const CommandRegistration registration{Command{
       sub.add_flag("-v,--verbose", args->verbose, "Also print the image size and stage times");
       sub.footer(
           "Precedence: the preset < --set < the flags above. Every output records the "
-          "effective style (seed included) and the input's name.");
+          "effective style (seed included) and the input's name.\n"
+          "Several photos: stipple render photos/*.jpg -o 'out/{stem}.png' -o "
+          "'out/{stem}.pdf'. In a pattern {stem} is the photo's name without its extension, "
+          "{name} its name, {dir} its folder ('.' if none), {{ and }} a brace. Each photo's "
+          "files are those it gets alone; a photo that fails is reported and the others are "
+          "still rendered; the exit status is then 5.");
       return [args] { return run_render(*args); };
     }}};
 

@@ -3,6 +3,7 @@
 // scope, so adding a command never touches main.cpp.
 
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ enum ExitCode : int {
   exit_usage = 2,         // bad command line or option value
   exit_input = 3,         // unreadable or malformed input file
   exit_output = 4,        // output could not be written
+  exit_batch_failed = 5,  // several photos: some failed (each reported), the others written
   exit_internal = 70,     // a bug: an internal invariant failed
 };
 
@@ -47,5 +49,16 @@ class CommandError : public std::runtime_error {
  private:
   int code_;
 };
+
+/// A failure as the user sees it: its exit code and its one line (without a newline).
+struct Failure {
+  int code = exit_internal;
+  std::string line;  // "stipple: error: <what>" (or "stipple: internal error: <what>")
+};
+
+/// The exit code and line of an exception thrown by a command: CommandError carries its
+/// own code, renderer::OutputError is exit_output, stipple::InvalidArgument exit_usage,
+/// std::bad_alloc and anything else exit_internal.
+Failure describe_failure(const std::exception_ptr& error);
 
 }  // namespace stipple::app

@@ -13,8 +13,6 @@
 #include "command.hpp"
 #include "memory_policy.hpp"
 #include "stipple/pipeline/version.hpp"
-#include "stipple/renderer/atomic_output.hpp"
-#include "stipple/sampling/types.hpp"
 
 int main(int argc, char** argv) {
   using namespace stipple::app;
@@ -59,20 +57,9 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return run();
     }
     return exit_usage;
-  } catch (const CommandError& e) {
-    std::cerr << "stipple: error: " << e.what() << "\n";
-    return e.code();
-  } catch (const stipple::renderer::OutputError& e) {
-    std::cerr << "stipple: error: " << e.what() << "\n";
-    return exit_output;
-  } catch (const stipple::InvalidArgument& e) {
-    std::cerr << "stipple: error: " << e.what() << "\n";
-    return exit_usage;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "stipple: error: out of memory\n";
-    return exit_internal;
-  } catch (const std::exception& e) {
-    std::cerr << "stipple: internal error: " << e.what() << "\n";
-    return exit_internal;
+  } catch (...) {
+    const Failure failure = describe_failure(std::current_exception());
+    std::cerr << failure.line << "\n";
+    return failure.code;
   }
 }
