@@ -36,6 +36,7 @@
 #include "points_file.hpp"
 #include "progress.hpp"
 #include "render_style.hpp"
+#include "stipple/imageio/image_io.hpp"
 #include "stipple/pipeline/errors.hpp"
 #include "stipple/pipeline/render_photo.hpp"
 #include "stipple/pipeline/render_settings.hpp"
@@ -392,6 +393,31 @@ std::string name_photo(const std::string& line, const fs::path& input) {
   return line;
 }
 
+// The photos' order of rendering: the most sampling cells (the pixels, down to `resolution`
+// along the longer side, as render_photo samples them) first, so that the last photos to
+// finish are small ones and no lane idles long while another renders a large photo. A photo
+// that cannot be opened comes first: it fails at once. Reads each file's header only.
+std::vector<std::size_t> largest_first(const std::vector<PhotoJob>& jobs, int resolution) {
+  std::vector<double> cells(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::string problem;
+    const auto reader = imageio::open_image(jobs[i].input, problem);
+    if (!reader) {
+      cells[i] = HUGE_VAL;
+      continue;
+    }
+    const imageio::ImageHeader& header = reader->header();
+    const double w = header.width, h = header.height, side = std::max(w, h);
+    const double scale = side > resolution ? resolution / side : 1.0;
+    cells[i] = w * h * scale * scale;
+  }
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cells[a] > cells[b]; });
+  return order;
+}
+
 int run_batch(const RenderArgs& args, const styles::Style& style, const RenderSettings& s,
               const std::vector<PhotoJob>& jobs, std::size_t threads) {
   const auto start = std::chrono::steady_clock::now();
@@ -402,6 +428,7 @@ int run_batch(const RenderArgs& args, const styles::Style& style, const RenderSe
   BatchProgress progress(jobs.size(), !args.quiet);
   std::vector<int> codes(jobs.size(), exit_ok);
   std::atomic<std::size_t> next{0}, busy_lanes{lanes};
+  const std::vector<std::size_t> order = largest_first(jobs, s.resolution);
 
   auto render_photo = [&](std::size_t i) {
     const PhotoJob& job = jobs[i];
@@ -421,11 +448,11 @@ int run_batch(const RenderArgs& args, const styles::Style& style, const RenderSe
     progress.finished(i);
   };
   auto lane = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) {
+    for (std::size_t k; (k = next++) < jobs.size();) {
       // A thread waiting inside this render's parallel loops takes only this render's tasks,
       // never another photo's whole render, so that no more than `lanes` are resident and
       // each photo finishes as soon as its own work is done.
-      tbb::this_task_arena::isolate([&] { render_photo(i); });
+      tbb::this_task_arena::isolate([&] { render_photo(order[k]); });
     }
     --busy_lanes;
   };

@@ -14,3 +14,6 @@ endforeach()
 # The render figures are those of the command: the same heap policy as `stipple` (app/main.cpp).
 target_sources(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/app/memory_policy.cpp)
 target_include_directories(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/app)
+# bench_batch times the `stipple` command itself, process starts included, as a user runs it.
+target_compile_definitions(bench_batch PRIVATE STIPPLE_BINARY="$<TARGET_FILE:stipple>")
+add_dependencies(bench_batch stipple)
