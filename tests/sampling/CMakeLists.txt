@@ -1,4 +1,10 @@
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The golden sift digests include the paper's camera.png field, made by stipple::sizing.
+set(sizing_tests ${CMAKE_CURRENT_SOURCE_DIR}/sift_golden_test.cpp)
 foreach(test ${tests})
-  stipple_add_gtest(${test} LIBS stipple::sampling TBB::tbb)
+  if(test IN_LIST sizing_tests)
+    stipple_add_gtest(${test} LIBS stipple::sampling stipple::sizing TBB::tbb)
+  else()
+    stipple_add_gtest(${test} LIBS stipple::sampling TBB::tbb)
+  endif()
 endforeach()
