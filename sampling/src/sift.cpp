@@ -34,6 +34,10 @@
 #include <string>
 
 #include "sift_common.hpp"
+#include "sift_corners.hpp"
+#include "sift_geometry.hpp"
+#include "sift_passes.hpp"
+#include "sift_search.hpp"
 #include "stipple/sampling/random.hpp"
 #include "stipple/sampling/sift.hpp"
 
@@ -76,50 +80,19 @@ class Sifter {
     stats.points_in = samples_.size();
     build();
     stats.hidden_dropped = hidden_dropped_;
-    std::vector<std::uint8_t> dirty(samples_.size(), 1);
-    std::vector<PairKey> pairs;
-    double reported = 0;
-    while (true) {
-      collect_pairs(dirty, pairs);
-      if (pairs.empty()) break;
-      ++stats.passes;
-      order_pairs(pairs, samples_, options_, kSweepStrip * field_.global_range().max, domain_.width,
-                  stats.passes);
-      std::fill(dirty.begin(), dirty.end(), 0);
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
-        const PairKey& pair = pairs[i];
-        if (!alive_[pair.u] || !alive_[pair.v]) continue;
-        ++stats.pairs_tried;
-        switch (try_pair(pair.u, pair.v, dirty)) {
-          case Outcome::kept:
-            break;
-          case Outcome::replaced:
-            ++stats.pairs_replaced;
-            break;
-          case Outcome::removed:
-            ++stats.pairs_removed;
-            break;
-        }
-        if (options_.progress && (i & 4095) == 0) {
-          // Passes shrink geometrically; the first is most of the work.
-          const double pass_fraction = double(i) / double(pairs.size());
-          const double f = 1.0 - (1.0 - pass_fraction) / double(stats.passes * stats.passes);
-          reported = std::max(reported, std::min(0.99, f));
-          options_.progress(reported);
-        }
-      }
-      dirty.resize(samples_.size(), 0);
-    }
+    sorted_passes(
+        options_, kSweepStrip * field_.global_range().max, domain_.width, samples_.size(), stats,
+        [this](const std::vector<std::uint8_t>& dirty, std::vector<PairKey>& pairs) {
+          collect_pairs(dirty, pairs);
+        },
+        [this] { return std::span<const Sample>(samples_); },
+        [this](std::uint32_t i) { return alive_[i] != 0; },
+        [this](std::uint32_t u, std::uint32_t v, std::vector<std::uint8_t>& dirty) {
+          return try_pair(u, v, dirty);
+        });
     stats.hidden_dropped = hidden_dropped_;
     if (options_.validate_triangulation) stats.triangulation_valid = rt_.is_valid();
-    std::vector<Sample> out;
-    out.reserve(rt_.number_of_vertices());
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (alive_[i]) out.push_back(samples_[i]);
-    }
-    stats.points_out = out.size();
-    if (options_.progress) options_.progress(1.0);
-    return out;
+    return survivors(samples_, samples_.size(), alive_, options_, stats, rt_.number_of_vertices());
   }
 
  private:
@@ -253,18 +226,7 @@ class Sifter {
   // pairs fail this way, so corners are computed cheapest first and the pair is dropped at the
   // first such corner instead of after all of them. The threshold is the cover margin's own
   // bound (both distances < r sqrt(1 - margin)), so this rejects only what judge() would.
-  bool add_corner(double x, double y) {
-    for (const Vec& c : corners_) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    corners_.push_back({x, y});
-    box_x0_ = std::min(box_x0_, x);
-    box_x1_ = std::max(box_x1_, x);
-    box_y0_ = std::min(box_y0_, y);
-    box_y1_ = std::max(box_y1_, y);
-    return true;
-  }
+  bool add_corner(double x, double y) { return corners_.add(x, y); }
 
   // Whether a disk of N other than `skip_a` and `skip_b` strictly covers x.
   bool covered_by_near(const Vec& x, std::uint32_t skip_a, std::uint32_t skip_b) const {
@@ -328,7 +290,7 @@ class Sifter {
   }
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
-  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
+  void corner_hull() { convex_hull(corners_.points(), hull_, hull_out_); }
 
   // Candidate o (global coordinates); returns the slack (> 0) when valid, else a value <= 0.
   double judge(double ox, double oy) {
@@ -345,7 +307,7 @@ class Sifter {
     const double r = constant_radius_ > 0 ? constant_radius_ : field_.radius(ox, oy);
     const double limit = r * r * (1 - kCoverMargin);
     double worst = 0;
-    for (const Vec& c : corners_) {
+    for (const Vec& c : corners_.points()) {
       const double dx = c.x - o.x, dy = c.y - o.y;
       worst = std::max(worst, dx * dx + dy * dy);
       if (worst >= limit) return 0;
@@ -396,10 +358,8 @@ class Sifter {
 
   // Flat-quadtree search for o inside the corners' box. Returns false when none was found.
   bool resample(Vec& found) {
-    const double gx0 = box_x0_ + origin_.x, gy0 = box_y0_ + origin_.y;
-    return quadtree_search(
-        gx0, gy0, std::max(box_x1_ - box_x0_, box_y1_ - box_y0_), rng_, options_.placement,
-        squares_, children_,
+    return search_corner_box(
+        corners_, origin_, std::nullopt, rng_, options_.placement, squares_, children_,
         [this](double x, double y, double side) { return square_survives(x, y, side); },
         [this](double x, double y) { return judge(x, y); }, found);
   }
@@ -505,18 +465,12 @@ class Sifter {
   // The crossings of circles k and l that are void corners (covered by no other disk of N and
   // inside `region`).
   bool add_crossings(const LocalDisk& k, const LocalDisk& l, Region region) {
-    const double rk = std::sqrt(k.r2);
-    const double ex = l.x - k.x, ey = l.y - k.y;
-    const double d2 = ex * ex + ey * ey;
-    const double rl = std::sqrt(l.r2);
-    if (d2 >= (rk + rl) * (rk + rl) || d2 <= (rk - rl) * (rk - rl)) return true;
-    const double d = std::sqrt(d2);
-    const double along = (d2 + k.r2 - l.r2) / (2 * d);
-    const double h = std::sqrt(std::max(0.0, k.r2 - along * along));
-    const double ux = ex / d, uy = ey / d;
-    const double bx = k.x + along * ux, by = k.y + along * uy;
-    for (double sign : {1.0, -1.0}) {
-      const Vec x{bx - sign * h * uy, by + sign * h * ux};
+    Vec crossings[2];
+    if (!circle_crossings({k.x, k.y}, std::sqrt(k.r2), k.r2, {l.x, l.y}, std::sqrt(l.r2), l.r2,
+                          crossings)) {
+      return true;
+    }
+    for (const Vec& x : crossings) {
       const bool inside = region == Region::cells
                               ? inside_convex(cell_p_, 0, cell_p_.size(), x, tolerance_) ||
                                     inside_convex(cell_q_, 0, cell_q_.size(), x, tolerance_)
@@ -528,14 +482,14 @@ class Sifter {
   }
 
   Outcome try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty) {
+    DCHECK(alive_[p] && alive_[q]);
+    DCHECK_NE(p, q);
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
     gather_neighbours(p, q);
     const LocalDisk dp = local_disk(p), dq = local_disk(q);
     corners_.clear();
-    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
-    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     tolerance_ = kInsideTolerance * (sp.r + sq.r);
     double r_max = constant_radius_;
     if (r_max == 0) {
@@ -546,7 +500,7 @@ class Sifter {
                     std::min(domain_.height, std::max(sp.y + sp.r, sq.y + sq.r))};
       r_max = field_.radius_range(box).max;
     }
-    reach2_ = 4 * r_max * r_max * (1 - kCoverMargin);
+    corners_.set_reach2(4 * r_max * r_max * (1 - kCoverMargin));
     // Likeliest corners first, so that most pairs are rejected early. For a maximal input the
     // ring's corners are a subset of the full set, which is recomputed from scratch for pairs
     // that pass; otherwise the ring can only reject more, never accept what the full set would
@@ -555,8 +509,6 @@ class Sifter {
     owner_cell(dp, dq, cell_p_);
     owner_cell(dq, dp, cell_q_);
     corners_.clear();
-    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
-    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     if (!add_cell_void(cell_p_) || !add_cell_void(cell_q_) || !add_edge_crossings(cell_p_) ||
         !add_edge_crossings(cell_q_) || !add_circle_crossings()) {
       return Outcome::kept;
@@ -608,12 +560,11 @@ class Sifter {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> side_ring_[2];
   const LocalDisk* ring_p_ = nullptr;  // the pair, for in_pair_region
   const LocalDisk* ring_q_ = nullptr;
-  std::vector<Vec> cell_p_, cell_q_, clip_out_, corners_, hull_, hull_out_;
+  std::vector<Vec> cell_p_, cell_q_, clip_out_, hull_, hull_out_;
+  CornerSet corners_;
   std::vector<double> side_;
   double tolerance_ = 0;  // for point-in-cell tests of void points, relative to the radii
-  double reach2_ = 0;     // corners this far apart (squared) cannot be covered by one disk
   std::vector<Square> squares_, children_;
-  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
 }  // namespace
@@ -626,13 +577,23 @@ std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& fie
   validate(samples, field.domain());
   const RadiusRange global = field.global_range();
   std::vector<Sample> out;
-  if (global.min == global.max &&
-      std::all_of(samples.begin(), samples.end(),
-                  [&](const Sample& s) { return s.r == global.max; }) &&
+  const bool constant =
+      global.min == global.max && std::all_of(samples.begin(), samples.end(),
+                                              [&](const Sample& s) { return s.r == global.max; });
+  const std::optional<SiftMethod> forced = options.force_method;
+  if ((!forced || forced == SiftMethod::grid) && constant &&
       sift_on_grid(samples, global.max, field.domain(), options, out, out_stats)) {
     return out;
   }
-  if (sift_on_blocks(samples, field, options, out, out_stats)) return out;
+  if (forced == SiftMethod::grid)
+    throw InvalidArgument("sift: the grid path cannot take this input");
+  if ((!forced || forced == SiftMethod::blocks) &&
+      sift_on_blocks(samples, field, options, out, out_stats)) {
+    return out;
+  }
+  if (forced == SiftMethod::blocks) {
+    throw InvalidArgument("sift: the block path cannot take this input (radii span > 64x)");
+  }
   Sifter sifter(samples, field, options);
   out = sifter.run(out_stats);
   out_stats.method = SiftMethod::triangulation;

@@ -16,6 +16,10 @@
 
 #include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
+#include "sift_corners.hpp"
+#include "sift_geometry.hpp"
+#include "sift_passes.hpp"
+#include "sift_search.hpp"
 
 namespace stipple::sift_detail {
 namespace {
@@ -67,7 +71,7 @@ void store_relaxed(double& x, double v) {
 // others': this includes CGAL's hidden vertices), are dropped at the start and whenever a new
 // disk covers a centre.
 
-class VarSifter {
+class VarSifter : CellIndex {  // CellIndex: the blocks
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
       : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
@@ -92,15 +96,15 @@ class VarSifter {
     if (block_ > 16 * rmin) return false;  // too wide a radius range for one block size
     const double n = double(samples_.size());
     while (true) {
-      const double cells =
-          std::ceil(domain_.width / block_ + 1e-9) * std::ceil(domain_.height / block_ + 1e-9);
+      const double cells = std::ceil(domain_.width / block_ + kCellCountRound) *
+                           std::ceil(domain_.height / block_ + kCellCountRound);
       if (cells <= 4 * n + 4096) break;
       block_ *= 2;
       if (block_ > 16 * rmin) return false;
     }
-    inv_block_ = 1 / block_;
-    columns_ = static_cast<std::size_t>(domain_.width * inv_block_) + 1;
-    rows_ = static_cast<std::size_t>(domain_.height * inv_block_) + 1;
+    inv_side_ = 1 / block_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_side_) + 1;
+    rows_ = static_cast<std::size_t>(domain_.height * inv_side_) + 1;
     hi_ = rows_;
     blocks_.assign(columns_ * rows_, {});
     block_r_.assign(columns_ * rows_, 0);
@@ -183,14 +187,8 @@ class VarSifter {
     }
     stats.hidden_dropped = dropped_;
     if (options_.validate_triangulation) stats.triangulation_valid = blocks_valid();
-    std::vector<Sample> out;
-    out.reserve(static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (alive_[i]) out.push_back(samples_[i]);
-    }
-    stats.points_out = out.size();
-    if (options_.progress) options_.progress(1.0);
-    return out;
+    return survivors(samples_, samples_.size(), alive_, options_, stats,
+                     static_cast<std::size_t>(std::count(alive_.begin(), alive_.end(), 1)));
   }
 
  private:
@@ -347,7 +345,7 @@ class VarSifter {
     }
     tbb::parallel_for(std::size_t(0), k,
                       [&](std::size_t j) { regions[j].sweep_rows(region_stats[j]); });
-    reported_ = std::max(reported_, regions[0].reported_);
+    progress_.raise_to(regions[0].progress_);
     // The regions' new samples, moved next to each other in region order.
     std::uint32_t to = base[0];
     std::uint32_t order = 0;
@@ -387,7 +385,7 @@ class VarSifter {
     st.deferred[to] = st.deferred[from];
     alive_[from] = 0;
     if (!alive_[to]) return;
-    for (Entry& e : blocks_[block_of(samples_[to].x, samples_[to].y)]) {
+    for (Entry& e : blocks_[cell_of(samples_[to].x, samples_[to].y)]) {
       if (e.index == from) e.index = to;
     }
   }
@@ -408,11 +406,8 @@ class VarSifter {
           const std::size_t position = (strip * columns_ + cx) * strip_rows_ + (cy - y0);
           for (const std::uint32_t u : visit_) {
             if (!alive_[u] || !now[u]) continue;
-            if (report_ && options_.progress && (++visited_ & 4095) == 0) {
-              const double fraction = double((cy - lo_) * columns_ + cx) / blocks;
-              const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
-              reported_ = std::max(reported_, std::min(0.99, f));
-              options_.progress(reported_);
+            if (report_ && progress_.enabled() && (++visited_ & 4095) == 0) {
+              progress_.report(double((cy - lo_) * columns_ + cx) / blocks, stats.passes);
             }
             visit(u, position, stats);
           }
@@ -429,7 +424,7 @@ class VarSifter {
   // Whether y is within reach of a scan from a sample near a seam of this region (then its
   // scans are checked with scan_inside).
   bool near_seam(double y) const {
-    const double reach = 6 * rmax_ * (1 + 1e-5) + 2 * super_ + 2 * block_;
+    const double reach = 6 * rmax_ * (1 + kSeamReach) + 2 * super_ + 2 * block_;
     return (lo_ > 0 && y - double(lo_) * block_ < reach) ||
            (hi_ < rows_ && double(hi_) * block_ - y < reach);
   }
@@ -463,11 +458,11 @@ class VarSifter {
     if (partners_.empty()) return;
     // Every disk meeting D_u or D_v lies within reach + its radius of u
     // (reach >= r_u, and >= |u - v| + r_v for every partner v).
-    reach *= 1 + 1e-6;
+    reach *= 1 + kBlockReach;
     if (check && !scan_inside(su.x, su.y, reach)) return defer(u);
     cands_.clear();
     scan(su.x, su.y, reach, [&](const Entry& e) {
-      const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + 1e-6);
+      const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + kBlockReach);
       if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
     });
     if (check) {  // a replacement checks the candidates its disk covers for redundancy
@@ -518,30 +513,16 @@ class VarSifter {
   }
 
   void sorted_passes(SiftStats& stats) {
-    std::vector<std::uint8_t> dirty(samples_.size(), 1);
-    std::vector<PairKey> pairs;
-    double reported = 0;
-    while (true) {
-      collect_pairs(dirty, pairs);
-      if (pairs.empty()) break;
-      ++stats.passes;
-      order_pairs(pairs, samples_, options_, kSweepStrip * field_.global_range().max, domain_.width,
-                  stats.passes);
-      std::fill(dirty.begin(), dirty.end(), 0);
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
-        const PairKey& pair = pairs[i];
-        if (!alive_[pair.u] || !alive_[pair.v]) continue;
-        ++stats.pairs_tried;
-        if (try_pair(pair.u, pair.v, dirty)) ++stats.pairs_replaced;
-        if (options_.progress && (i & 4095) == 0) {
-          const double pass_fraction = double(i) / double(pairs.size());
-          const double f = 1.0 - (1.0 - pass_fraction) / double(stats.passes * stats.passes);
-          reported = std::max(reported, std::min(0.99, f));
-          options_.progress(reported);
-        }
-      }
-      dirty.resize(samples_.size(), 0);
-    }
+    sift_detail::sorted_passes(
+        options_, kSweepStrip * field_.global_range().max, domain_.width, samples_.size(), stats,
+        [this](const std::vector<std::uint8_t>& dirty, std::vector<PairKey>& pairs) {
+          collect_pairs(dirty, pairs);
+        },
+        [this] { return std::span<const Sample>(samples_.data(), samples_.size()); },
+        [this](std::uint32_t i) { return alive_[i] != 0; },
+        [this](std::uint32_t u, std::uint32_t v, std::vector<std::uint8_t>& dirty) {
+          return try_pair(u, v, dirty) ? Outcome::replaced : Outcome::kept;
+        });
   }
 
   using Entry = BlockEntry;
@@ -550,14 +531,6 @@ class VarSifter {
     std::uint32_t index;
     float angle;
   };
-
-  std::size_t column_of(double x) const {
-    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_block_)));
-  }
-  std::size_t row_of(double y) const {
-    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_block_)));
-  }
-  std::size_t block_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
 
   // A region about to touch what is not its own: scan_inside and near_seam keep this from
   // happening; checked all the same, as it would be a race.
@@ -568,7 +541,7 @@ class VarSifter {
   void insert(std::uint32_t i) {
     const Sample& s = samples_[i];
     if (guarded_ && (row_of(s.y) < lo_ || row_of(s.y) >= hi_)) outside();
-    const std::size_t b = block_of(s.x, s.y);
+    const std::size_t b = cell_of(s.x, s.y);
     blocks_[b].push_back({s.x, s.y, s.r, i});
     block_r_[b] = std::max(block_r_[b], s.r);
     // A bound only ever raised: erasing leaves it valid.
@@ -579,7 +552,7 @@ class VarSifter {
   void erase(std::uint32_t i) {
     const Sample& s = samples_[i];
     if (guarded_ && (row_of(s.y) < lo_ || row_of(s.y) >= hi_)) outside();
-    const std::size_t b = block_of(s.x, s.y);
+    const std::size_t b = cell_of(s.x, s.y);
     std::vector<Entry>& list = blocks_[b];
     double r = 0;
     for (std::size_t j = 0; j < list.size(); ++j) {
@@ -625,14 +598,14 @@ class VarSifter {
         if (r <= local) continue;
         const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
         const double dx = std::max({0.0, bx0 - x, x - bx1});
-        const double limit = (reach + r) * (1 + 1e-6) + 1e-9 * super_;
+        const double limit = (reach + r) * (1 + kBlockReach) + kBlockSlack * super_;
         if (dx * dx + dy * dy < limit * limit) {
           outside |= other;
           local = r;
         }
       }
     }
-    return (reach + local) * (1 + 1e-6) + 1e-9 * block_;
+    return (reach + local) * (1 + kBlockReach) + kBlockSlack * block_;
   }
 
   template <class Visit>
@@ -651,7 +624,7 @@ class VarSifter {
         if (blocks_[b].empty()) continue;
         const double bx0 = double(cx) * block_, bx1 = bx0 + block_;
         const double dx = std::max({0.0, bx0 - x, x - bx1});
-        const double limit = (reach + block_r_[b]) * (1 + 1e-6) + 1e-9 * block_;
+        const double limit = (reach + block_r_[b]) * (1 + kBlockReach) + kBlockSlack * block_;
         if (dx * dx + dy * dy >= limit * limit) continue;
         for (const Entry& e : blocks_[b]) visit(e);
       }
@@ -679,7 +652,7 @@ class VarSifter {
   bool redundant(std::uint32_t i, CellScratch& scratch) const {
     std::vector<Vec>& poly = scratch.poly;
     const Sample& s = samples_[i];
-    const double r = s.r, slack = 1e-7 * r * r;
+    const double r = s.r, slack = kRedundantClip * r * r;
     poly.clear();
     const double x0 = std::max(-s.x, -r), x1 = std::min(domain_.width - s.x, r);
     const double y0 = std::max(-s.y, -r), y1 = std::min(domain_.height - s.y, r);
@@ -710,19 +683,19 @@ class VarSifter {
       const double px = u.x + t * ex, py = u.y + t * ey;
       best = std::min(best, px * px + py * py);
     }
-    return !inside && best > r * r * (1 + 1e-6);
+    return !inside && best > r * r * (1 + kRedundantMiss);
   }
 
   bool blocks_valid() const {
     std::size_t alive = 0, listed = 0;
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (!alive_[i]) continue;
-      ++alive;
-      const auto& list = blocks_[block_of(samples_[i].x, samples_[i].y)];
+    const bool each_once = every_live(samples_.size(), alive_, alive, [this](std::size_t i) {
       std::size_t found = 0;
-      for (const Entry& e : list) found += e.index == i && e.r == samples_[i].r;
-      if (found != 1) return false;
-    }
+      for (const Entry& e : blocks_[cell_of(samples_[i].x, samples_[i].y)]) {
+        found += e.index == i && e.r == samples_[i].r;
+      }
+      return found == 1;
+    });
+    if (!each_once) return false;
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       double r = 0;
       for (const Entry& e : blocks_[b]) {
@@ -775,67 +748,25 @@ class VarSifter {
     return true;
   }
 
-  bool add_corner(double x, double y) {
-    for (const Vec& c : corners_) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    corners_.push_back({x, y});
-    box_x0_ = std::min(box_x0_, x);
-    box_x1_ = std::max(box_x1_, x);
-    box_y0_ = std::min(box_y0_, y);
-    box_y1_ = std::max(box_y1_, y);
-    return true;
-  }
+  bool add_corner(double x, double y) { return corners_.add(x, y); }
 
   bool add_crossings(const Disk& a, const Disk& b) {
-    const double ex = b.x - a.x, ey = b.y - a.y;
-    const double d2 = ex * ex + ey * ey;
-    if (d2 >= (a.r + b.r) * (a.r + b.r) || d2 <= (a.r - b.r) * (a.r - b.r) || d2 == 0) {
-      return true;
-    }
-    const double d = std::sqrt(d2);
-    const double along = (d2 + a.r2 - b.r2) / (2 * d);
-    const double h = std::sqrt(std::max(0.0, a.r2 - along * along));
-    const double ux = ex / d, uy = ey / d;
-    const double bx = a.x + along * ux, by = a.y + along * uy;
-    for (double sign : {1.0, -1.0}) {
-      const double x = bx - sign * h * uy, y = by + sign * h * ux;
-      if (in_void(x, y, a.index, b.index) && !add_corner(x, y)) return false;
+    Vec crossings[2];
+    if (!circle_crossings({a.x, a.y}, a.r, a.r2, {b.x, b.y}, b.r, b.r2, crossings)) return true;
+    for (const Vec& x : crossings) {
+      if (in_void(x.x, x.y, a.index, b.index) && !add_corner(x.x, x.y)) return false;
     }
     return true;
   }
 
   bool add_border_corners() {
-    auto side = [&](const Disk& c) {
-      for (double x : {dom_x0_, dom_x1_}) {
-        const double dx = x - c.x, h2 = c.r2 - dx * dx;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double y : {c.y - h, c.y + h}) {
-          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      for (double y : {dom_y0_, dom_y1_}) {
-        const double dy = y - c.y, h2 = c.r2 - dy * dy;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double x : {c.x - h, c.x + h}) {
-          if (in_void(x, y, c.index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      return true;
-    };
-    for (double x : {dom_x0_, dom_x1_}) {
-      for (double y : {dom_y0_, dom_y1_}) {
-        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
-      }
-    }
-    if (!side(dp_) || !side(dq_)) return false;
-    for (const Disk& k : near_) {
-      if (!side(k)) return false;
-    }
-    return true;
+    const Circle pair[2] = {Circle{dp_.x, dp_.y, dp_.r2, dp_.index},
+                            Circle{dq_.x, dq_.y, dq_.r2, dq_.index}};
+    return sift_detail::add_border_corners(
+        dom_x0_, dom_y0_, dom_x1_, dom_y1_,
+        [this](double x, double y, std::uint32_t index) { return in_void(x, y, index, kNoIndex); },
+        [this](double x, double y) { return add_corner(x, y); }, pair, near_,
+        [](const Disk& k) { return k.r2; });
   }
 
   // Every corner of the void; false as soon as two are too far apart. The centres and the
@@ -879,17 +810,10 @@ class VarSifter {
       if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
     }
     std::sort(near_.begin(), near_.end(), before);
-    if (n >= 2) {
-      ring_by_axis(near_, ring_);
-      for (const auto& [axis, i] : ring_) {
-        const Disk& a = near_[i];
-        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
-        if ((a.index == done[0][0] && b.index == done[0][1]) ||
-            (a.index == done[1][0] && b.index == done[1][1])) {
-          continue;
-        }
-        if (!add_crossings(a, b)) return false;
-      }
+    if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t) {
+          return add_crossings(a, b);
+        })) {
+      return false;
     }
     if (!add_crossings(dp_, dq_)) return false;
     for (const Disk& k : near_) {
@@ -925,7 +849,7 @@ class VarSifter {
     }
     // The corners against the largest radius first: a field look-up only for a likely o.
     double worst = 0;
-    for (const Vec& c : corners_) {
+    for (const Vec& c : corners_.points()) {
       const double dx = c.x - o.x, dy = c.y - o.y;
       worst = std::max(worst, dx * dx + dy * dy);
     }
@@ -937,7 +861,7 @@ class VarSifter {
     auto far_ok = [&](const Disk& c) {
       const double dx = c.x - o.x, dy = c.y - o.y;
       const double d2 = dx * dx + dy * dy;
-      if (!(d2 > 1e-24 * c.r2)) return false;
+      if (!(d2 > kDegenerateDistance2 * c.r2)) return false;
       const double d = std::sqrt(d2), s = c.r / d;
       const double f = d + c.r, f2 = f * f;
       if (f2 <= worst) return true;
@@ -986,16 +910,13 @@ class VarSifter {
     return far2 < rmax * rmax;
   }
 
-  void corner_hull() { convex_hull(corners_, hull_, hull_out_); }
+  void corner_hull() { convex_hull(corners_.points(), hull_, hull_out_); }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
-    if (!cut_to_reach(x0, y0, x1, y1, r_max_)) return false;
-    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
-    return quadtree_search(
-        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+    return search_corner_box(
+        corners_, origin_, r_max_, rng_, options_.placement, squares_, children_,
         [this](double x, double y, double side) { return square_survives(x, y, side); },
         [this](double x, double y) { return judge(x, y); }, found);
   }
@@ -1004,6 +925,8 @@ class VarSifter {
   // D_p or D_q (else they are found by a scan).
   bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty,
                 const std::vector<Entry>* candidates = nullptr) {
+    DCHECK(alive_[p] && alive_[q]);
+    DCHECK_NE(p, q);
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
     origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
@@ -1017,7 +940,7 @@ class VarSifter {
     // o lies in D_p ∪ D_q: the field's largest radius there bounds r(o).
     r_max_ = field_bound(std::min(sp.x - sp.r, sq.x - sq.r), std::min(sp.y - sp.r, sq.y - sq.r),
                          std::max(sp.x + sp.r, sq.x + sq.r), std::max(sp.y + sp.r, sq.y + sq.r));
-    reach2_ = 4 * r_max_ * r_max_ * (1 - kCoverMargin);
+    corners_.set_reach2(4 * r_max_ * r_max_ * (1 - kCoverMargin));
     reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
     // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
     // more than r_i (1 + margin) from any o in D_p ∪ D_q.
@@ -1031,7 +954,7 @@ class VarSifter {
       if (n == near_storage_.size()) near_storage_.resize(2 * n + 64);
       const double x = e.x - origin_.x, y = e.y - origin_.y;
       const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
-      const double rp = (e.r + sp.r) * (1 + 1e-6), rq = (e.r + sq.r) * (1 + 1e-6);
+      const double rp = (e.r + sp.r) * (1 + kBlockReach), rq = (e.r + sq.r) * (1 + kBlockReach);
       near_storage_[n] = {x, y, e.r, e.r * e.r, e.index, 0};
       n += ((px * px + py * py < rp * rp) | (qx * qx + qy * qy < rq * rq)) & (e.index != p) &
            (e.index != q);
@@ -1043,8 +966,6 @@ class VarSifter {
     }
     near_ = std::span<Disk>(near_storage_.data(), n);
     corners_.clear();
-    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
-    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     if (!find_corners() || corners_.empty()) return false;
     corner_hull();
     Vec o{};
@@ -1053,6 +974,7 @@ class VarSifter {
     erase(q);
     alive_[p] = alive_[q] = 0;
     for (const Disk& k : near_) dirty[k.index] = 1;
+    DCHECK(domain_.contains(o.x, o.y));
     const double r = field_.radius(o.x, o.y);
     const std::uint32_t index = add_sample({o.x, o.y, r}, dirty);
     insert(index);
@@ -1074,8 +996,7 @@ class VarSifter {
   detail::HugeVector<Sample>& samples_ = state_->samples;
   std::vector<std::uint8_t>& alive_ = state_->alive;
   std::size_t dropped_ = 0;
-  double rmax_ = 0, block_ = 1, inv_block_ = 1;
-  std::size_t columns_ = 0, rows_ = 0;
+  double rmax_ = 0, block_ = 1;
   std::vector<std::vector<Entry>>& blocks_ = state_->blocks;
   std::vector<double>& block_r_ = state_->block_r;
   // Superblocks of kSuper x kSuper blocks, each with a bound on the radii ever in it.
@@ -1093,7 +1014,7 @@ class VarSifter {
   std::uint32_t slot_next_ = 0, slot_end_ = 0;
   std::vector<std::uint32_t> deferred_list_;
   std::size_t visited_ = 0;
-  double reported_ = 0;
+  PassProgress progress_{options_.progress};
   static constexpr std::size_t kMaxRegions = 8;
   static constexpr std::size_t kMinRegionSamples = 16384;
   std::vector<std::uint32_t> visit_, partners_;
@@ -1126,13 +1047,13 @@ class VarSifter {
   Vec origin_;
   Disk dp_{}, dq_{};
   double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
-  double r_max_ = 0, reach2_ = 0, reach_limit_ = 0;
+  double r_max_ = 0, reach_limit_ = 0;
   std::vector<Disk> near_storage_;
   std::span<Disk> near_;  // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
-  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Vec> hull_, hull_out_;
+  CornerSet corners_;
   std::vector<Square> squares_, children_;
-  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
 }  // namespace

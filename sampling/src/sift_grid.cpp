@@ -17,6 +17,10 @@
 
 #include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
+#include "sift_corners.hpp"
+#include "sift_geometry.hpp"
+#include "sift_passes.hpp"
+#include "sift_search.hpp"
 
 namespace stipple::sift_detail {
 namespace {
@@ -81,6 +85,7 @@ class SampleStore {
   }
   std::size_t size() const { return input_.size() + added_.size(); }
   const Sample& operator[](std::size_t i) const {
+    DCHECK_LT(i, size());
     return i < input_.size() ? input_[i] : added_[i - input_.size()];
   }
   const Sample& back() const { return added_.back(); }  // only after a push_back
@@ -93,7 +98,7 @@ class SampleStore {
   detail::HugeVector<Sample> added_;
 };
 
-class GridSifter {
+class GridSifter : CellIndex {  // CellIndex: the grid
  public:
   GridSifter(std::span<const Sample> samples, double r, Domain domain, const SiftOptions& options)
       : options_(options),
@@ -103,18 +108,19 @@ class GridSifter {
         r2_(r * r),
         samples_(samples) {
     reach2_ = 4 * r2_ * (1 - kCoverMargin);
+    corners_.set_reach2(reach2_);
     // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
     // from any o inside D_p ∪ D_q.
-    gather2_ = 4 * r2_ * (1 + 1e-6);
-    cell_ = r / std::sqrt(2.0) * (1 - 1e-9);
-    inv_cell_ = 1 / cell_;
-    columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
+    gather2_ = 4 * r2_ * (1 + kPairGather);
+    cell_ = r / std::sqrt(2.0) * (1 - kCellShrink);
+    inv_side_ = 1 / cell_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_side_) + 1;
     inv_columns_ = 1.0 / double(columns_);
-    rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
-    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
+    rows_ = static_cast<std::size_t>(domain_.height * inv_side_) + 1;
+    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_side_));
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
-    const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
-    const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
+    const std::size_t pair_side = static_cast<std::size_t>(kPairCells * r * inv_side_) + 3;
+    const std::size_t partner_side = static_cast<std::size_t>(kPartnerCells * r * inv_side_) + 3;
     near_storage_.resize(pair_side * pair_side);
     partner_storage_.resize(2 * partner_side * partner_side);
     for (Neighbours* nb : {&nb_u_, &nb_v_}) {
@@ -145,13 +151,13 @@ class GridSifter {
     priv_y_.resize(cand_x_.size());
     pc_cache_.resize(16 * 64);
     // update_private's box: a, b and c lie within 3 r, and 2 r (1 + 1e-5) around them.
-    const std::size_t update_side = static_cast<std::size_t>(7.0001 * r * inv_cell_) + 3;
+    const std::size_t update_side = static_cast<std::size_t>(kUpdateCells * r * inv_side_) + 3;
     update_hits_.resize(update_side * update_side);
     listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
     // A little more than try_pair's N (4 r^2 (1 + 1e-6)), so that the neighbours of p and q
     // hold all of N whatever the rounding (see try_pair); further disks do not reach D_w.
-    pc_reach2_ = 4 * r2_ * (1 + 4e-6);
+    pc_reach2_ = 4 * r2_ * (1 + kNeighbourReach);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
@@ -258,14 +264,6 @@ class GridSifter {
     float angle;
   };
 
-  std::size_t column_of(double x) const {
-    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_cell_)));
-  }
-  std::size_t row_of(double y) const {
-    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_cell_)));
-  }
-  std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
-
   // The sweep's cells in bit sets (dirty_bits_: Slot::dirty may be set, next_bits_:
   // Slot::next_dirty may be), a word per 64 rows of a strip's column, in sweep order.
   void mark(std::vector<std::uint64_t>& bits, std::size_t cell) {
@@ -282,12 +280,11 @@ class GridSifter {
 
   bool grid_valid() const {
     std::size_t alive = 0, occupied = 0;
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (!alive_[i]) continue;
-      ++alive;
+    const bool in_own_cell = every_live(samples_.size(), alive_, alive, [this](std::size_t i) {
       const Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
-      if (s.index != i || s.x != samples_[i].x || s.y != samples_[i].y) return false;
-    }
+      return s.index == i && s.x == samples_[i].x && s.y == samples_[i].y;
+    });
+    if (!in_own_cell) return false;
     for (const Slot& s : grid_) occupied += s.index != kNoIndex;
     return alive == occupied;
   }
@@ -374,7 +371,7 @@ class GridSifter {
   static constexpr std::size_t kMaxListed = 24;  // neighbours' cells kept per cache entry
   static constexpr double kFar = 1e9;            // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
-  static constexpr float kApart = 4 * (1 + 1e-5f);
+  static constexpr float kApart = 4 * (1 + kApartFloatMargin);
   struct PrivateCorners {
     std::uint32_t cell = kNoIndex;  // whose corners these are; kNoIndex: none cached
     std::uint16_t count = 0;
@@ -428,8 +425,8 @@ class GridSifter {
     // Uncovered: |x - k|^2 >= r^2 (1 + margin) for every k but the two circles through x (for
     // which it is r^2 up to rounding, below the bound): at most two under it. (The margin
     // only has to exceed the rounding: a crossing left out only rejects fewer pairs here.)
-    constexpr double kInside = 1 - 1e-6;  // a crossing well inside D_w
-    constexpr double kTangent = 4 * (1 - 1e-6);
+    constexpr double kInside = 1 - kInsideCrossingMargin;  // a crossing well inside D_w
+    constexpr double kTangent = 4 * (1 - kTangentMargin);
     // Branch-free throughout: the outcomes are random. The pairs of circles that cross ...
     std::uint16_t* pi = pair_i_.data();
     std::uint16_t* pj = pair_j_.data();
@@ -505,7 +502,7 @@ class GridSifter {
       fx[i] = static_cast<float>(nx[i]);
       fy[i] = static_cast<float>(ny[i]);
     }
-    constexpr float kClearFloat = 1 + 1e-5f;
+    constexpr float kClearFloat = 1 + kClearFloatMargin;
     const __m128 clear = _mm_set1_ps(kClearFloat);
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
@@ -527,7 +524,7 @@ class GridSifter {
       count += (_mm_cvtsi128_si32(under) <= 2) & in;
     }
 #else
-    constexpr double kClear = 1 + 1e-8;
+    constexpr double kClear = 1 + kClearDoubleMargin;
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
@@ -608,7 +605,7 @@ class GridSifter {
   }
   template <class Row, class Each>
   void gather_neighbours(const Slot& w, Neighbours& nb, Row&& row_of_cells, Each&& each) {
-    const double reach = 2 * r_ * (1 + 3e-6);  // covers pc_reach2_
+    const double reach = 2 * r_ * (1 + kNeighbourScan);  // covers pc_reach2_
     const std::size_t cx0 = column_of(w.x - reach), cx1 = column_of(w.x + reach);
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
     double* nx = nb.x.data();
@@ -649,12 +646,13 @@ class GridSifter {
       PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
       if (e.cell == cy * columns_ + cx) e.cell = kNoIndex;
     }
-    const double reach = 2 * r_ * (1 + 1e-5), reach2 = reach * reach;
+    const double reach = 2 * r_ * (1 + kNeighbourBox), reach2 = reach * reach;
     const std::size_t cx0 = column_of(std::min({a.x, b.x, c.x}) - reach);
     const std::size_t cx1 = column_of(std::max({a.x, b.x, c.x}) + reach);
     const std::size_t cy0 = row_of(std::min({a.y, b.y, c.y}) - reach);
     const std::size_t cy1 = row_of(std::max({a.y, b.y, c.y}) + reach);
-    constexpr float kNear = 1 + 1e-4f;  // on or inside a circle, with room for the floats
+    constexpr float kNear =
+        1 + kNearFloatMargin;  // on or inside a circle, with room for the floats
     // The cells' cache entries, without a branch per cell (a third of them are occupied).
     const std::size_t box = (cx1 - cx0 + 1) * (cy1 - cy0 + 1);
     if (update_hits_.size() < box) update_hits_.resize(box);
@@ -816,10 +814,7 @@ class GridSifter {
   }
 
   void report(double fraction, const SiftStats& stats) {
-    if (!options_.progress) return;
-    const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
-    reported_ = std::max(reported_, std::min(0.99, f));
-    options_.progress(reported_);
+    if (progress_.enabled()) progress_.report(fraction, stats.passes);
   }
 
   void count(Outcome outcome, SiftStats& stats) {
@@ -969,20 +964,8 @@ class GridSifter {
   // See GridSifter's add_corner twin in Sifter: false when two points of the void are too far
   // apart for one disk; p's and q's centres are in the void too and checked against.
   bool add_corner(double x, double y) {
-    for (const Vec& c : corners_) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    corners_.push_back({x, y});
-    box_x0_ = std::min(box_x0_, x);
-    box_x1_ = std::max(box_x1_, x);
-    box_y0_ = std::min(box_y0_, y);
-    box_y1_ = std::max(box_y1_, y);
-    return true;
+    if (corners_.apart(p_, x, y) || corners_.apart(Vec{-p_.x, -p_.y}, x, y)) return false;
+    return corners_.add(x, y);
   }
 
   // The crossings of two circles of radius r centred at a and b that lie in the void.
@@ -1005,35 +988,12 @@ class GridSifter {
   // The crossings of circle c with the rectangle's sides, and the rectangle's corners, that
   // lie in the void.
   bool add_border_corners() {
-    auto side = [&](const Vec& c, std::uint32_t index) {
-      for (double x : {dom_x0_, dom_x1_}) {
-        const double dx = x - c.x, h2 = r2_ - dx * dx;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double y : {c.y - h, c.y + h}) {
-          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      for (double y : {dom_y0_, dom_y1_}) {
-        const double dy = y - c.y, h2 = r2_ - dy * dy;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double x : {c.x - h, c.x + h}) {
-          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      return true;
-    };
-    for (double x : {dom_x0_, dom_x1_}) {
-      for (double y : {dom_y0_, dom_y1_}) {
-        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
-      }
-    }
-    if (!side(p_, kNoIndex) || !side(Vec{-p_.x, -p_.y}, kNoIndex)) return false;
-    for (const Disk& k : near_) {
-      if (!side(Vec{k.x, k.y}, k.index)) return false;
-    }
-    return true;
+    const Circle pair[2] = {Circle{p_.x, p_.y, r2_, kNoIndex}, Circle{-p_.x, -p_.y, r2_, kNoIndex}};
+    return sift_detail::add_border_corners(
+        dom_x0_, dom_y0_, dom_x1_, dom_y1_,
+        [this](double x, double y, std::uint32_t index) { return in_void(x, y, index, kNoIndex); },
+        [this](double x, double y) { return add_corner(x, y); }, pair, near_,
+        [this](const Disk&) { return r2_; });
   }
 
   // The pseudo-angle of every disk of N about the midpoint, from the axis through p and q, and
@@ -1087,17 +1047,10 @@ class GridSifter {
     std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
       return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
     });
-    if (n >= 2) {
-      ring_by_axis(near_, ring_);
-      for (const auto& [axis, i] : ring_) {
-        const Disk& a = near_[i];
-        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
-        if ((a.index == done[0][0] && b.index == done[0][1]) ||
-            (a.index == done[1][0] && b.index == done[1][1])) {
-          continue;
-        }
-        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i)) return false;
-      }
+    if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t i) {
+          return add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i);
+        })) {
+      return false;
     }
     const Vec q{-p_.x, -p_.y};
     if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
@@ -1311,13 +1264,7 @@ class GridSifter {
 #endif
       if (far) return false;
     }
-    for (std::size_t c = 0; c < corners; ++c) {
-      corners_.push_back({cx[c], cy[c]});
-      box_x0_ = std::min(box_x0_, cx[c]);
-      box_x1_ = std::max(box_x1_, cx[c]);
-      box_y0_ = std::min(box_y0_, cy[c]);
-      box_y1_ = std::max(box_y1_, cy[c]);
-    }
+    for (std::size_t c = 0; c < corners; ++c) corners_.push(cx[c], cy[c]);
     const double extent = len + r_ + tolerance_;
     if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
       if (!add_border_corners()) return false;
@@ -1373,7 +1320,7 @@ class GridSifter {
         const double dx = o.x - k.x, dy = o.y - k.y;
         if (dx * dx + dy * dy < apart) return 0;
       }
-      for (const Vec& c : corners_) {
+      for (const Vec& c : corners_.points()) {
         const double dx = c.x - o.x, dy = c.y - o.y;
         worst = std::max(worst, dx * dx + dy * dy);
         if (worst >= limit) return 0;
@@ -1383,7 +1330,7 @@ class GridSifter {
     auto far_in_void = [&](double cx, double cy, std::uint32_t index, std::size_t start) {
       const double dx = cx - o.x, dy = cy - o.y;
       const double d2 = dx * dx + dy * dy;
-      if (!(d2 > 1e-24 * r2_)) return true;
+      if (!(d2 > kDegenerateDistance2 * r2_)) return true;
       const double s = r_ / std::sqrt(d2);
       return in_void(cx + s * dx, cy + s * dy, index, kNoIndex, start);
     };
@@ -1470,17 +1417,14 @@ class GridSifter {
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
   void corner_hull() {
-    convex_hull(corners_, hull_, hull_out_);
+    convex_hull(corners_.points(), hull_, hull_out_);
   }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
-    if (!cut_to_reach(x0, y0, x1, y1, r_)) return false;
-    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
-    return quadtree_search(
-        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+    return search_corner_box(
+        corners_, origin_, r_, rng_, options_.placement, squares_, children_,
         [this](double x, double y, double side) { return square_survives(x, y, side); },
         [this](double x, double y) { return judge(x, y); }, found);
   }
@@ -1521,7 +1465,7 @@ class GridSifter {
       // the scan's disks, in the scan's order, from the same slots, so to the same bits.
       bool listed = list_p != nullptr;
       if (listed) {
-        const double box_reach = 2 * r_ * (1 + 1e-5);
+        const double box_reach = 2 * r_ * (1 + kNeighbourBox);
         const std::size_t bx0 = column_of(std::min(sp.x, sq.x) - box_reach);
         const std::size_t by0 = row_of(std::min(sp.y, sq.y) - box_reach);
         std::uint64_t bits[4] = {0, 0, 0, 0};  // 16 columns by 16 rows (N needs 11 by 11)
@@ -1546,7 +1490,8 @@ class GridSifter {
         }
       }
       if (!listed) {  // otherwise, a scan of the cells the two disks of radius 2 r reach
-        const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+        const double reach = 2 * r_ * (1 + kPairScan), reach2 = reach * reach,
+                     slack = kPairScan * r_;
         const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
         const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
         for (std::size_t cy = cy0; cy <= cy1; ++cy) {
@@ -1570,18 +1515,11 @@ class GridSifter {
     }
     if (conflict) return Outcome::kept;
     corners_.clear();
-    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
-    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     // The centres are in the void: the corners' box holds them too.
-    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
-      box_x0_ = std::min(box_x0_, c.x);
-      box_x1_ = std::max(box_x1_, c.x);
-      box_y0_ = std::min(box_y0_, c.y);
-      box_y1_ = std::max(box_y1_, c.y);
-    }
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) corners_.extend_box(c.x, c.y);
     if (!find_corners_all()) return Outcome::kept;
-    corners_.push_back(p_);
-    corners_.push_back({-p_.x, -p_.y});
+    corners_.push(p_.x, p_.y);
+    corners_.push(-p_.x, -p_.y);
     if (soa_) {
       corners_soa();  // judge and square_survives' vector loops test all corners
     } else {
@@ -1591,6 +1529,8 @@ class GridSifter {
     if (!resample(o)) return Outcome::kept;
     // The new point's cell is empty once p and q are gone (o is more than r from the others).
     const std::size_t cell = cell_of(o.x, o.y);
+    DCHECK(domain_.contains(o.x, o.y));
+    DCHECK_LT(cell, grid_.size());
     const std::uint32_t there = grid_[cell].index;
     if (there != kNoIndex && there != p && there != q) return Outcome::kept;
     grid_[cell_p] = Slot{};
@@ -1614,8 +1554,8 @@ class GridSifter {
   Domain domain_;
   Rng rng_;
   double r_, r2_, reach2_ = 0, gather2_ = 0;
-  double cell_ = 0, inv_cell_ = 0;
-  std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
+  double cell_ = 0;
+  std::size_t strip_rows_ = 1;
   // The grid is scanned a few rows at a time, 40 kB apart at a million points: in huge pages,
   // a scan misses the TLB far less, and filling them faults once per 2 MiB.
   SampleStore samples_;
@@ -1643,7 +1583,7 @@ class GridSifter {
       update_hits_;  // update_private's scratch  // kMaxListed per entry of pc_cache_
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
-  double reported_ = 0;
+  PassProgress progress_{options_.progress};
 
   // Scratch of one pair.
   Vec origin_, p_;
@@ -1655,12 +1595,12 @@ class GridSifter {
   std::vector<std::uint64_t> cand_skip_, key_;  // ... and each crossing's two circles
   std::span<Disk> near_;                        // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
-  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Vec> hull_, hull_out_;
+  CornerSet corners_;
   // corners_ in columns, for the vector loops (corners_soa).
   std::vector<double> kx_, ky_;
   std::size_t corner_count_ = 0;
   std::vector<Square> squares_, children_;
-  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
 }  // namespace

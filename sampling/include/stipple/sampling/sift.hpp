@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,13 @@ enum class Placement {
   max_slack  // of up to 4 valid darts, the one whose disk covers the void corners deepest
 };
 
+/// Which of the implementations sifted (see sift()).
+enum class SiftMethod {
+  grid,          // constant radius: a background grid, one sample per cell
+  blocks,        // any radii: per-block sample lists, no triangulation
+  triangulation  // fallback: a CGAL regular triangulation
+};
+
 struct SiftOptions {
   std::uint64_t seed = 1;
   PairOrder order = PairOrder::sweep;  // the densest in bench_sift's table, spectrum as good
@@ -43,14 +51,12 @@ struct SiftOptions {
   /// rejections from cached corners of the samples' voids. Those are exact (they only reject
   /// pairs the full test rejects before drawing a random number), so the output is the same.
   bool early_rejections = true;
+  /// For tests: the implementation that must sift (empty: sift() picks, see below), so that
+  /// the paths can be compared on one input. Throws InvalidArgument when the forced path
+  /// cannot take the input (grid: not one constant radius, or two samples in one grid cell;
+  /// blocks: radii spanning more than a factor of 64).
+  std::optional<SiftMethod> force_method;
   ProgressCallback progress;
-};
-
-/// Which of the implementations sifted (see sift()).
-enum class SiftMethod {
-  grid,          // constant radius: a background grid, one sample per cell
-  blocks,        // any radii: per-block sample lists, no triangulation
-  triangulation  // fallback: a CGAL regular triangulation
 };
 
 struct SiftStats {
