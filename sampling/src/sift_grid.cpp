@@ -21,36 +21,10 @@
 #include "sift_geometry.hpp"
 #include "sift_passes.hpp"
 #include "sift_search.hpp"
+#include "sift_vector_loops.hpp"
 
 namespace stipple::sift_detail {
 namespace {
-
-#if defined(__SSE2__)
-// The crossings of two pairs of circles at once, (a0, b0) and (a1, b1), centres in X and Y:
-// h_of(d2) is the half chord over the distance for the squared distances d2. Each pair's point
-// left of the line from a to b in x0, y0, the other one in x1, y1.
-struct Crossings {
-  alignas(16) double x0[2], y0[2], x1[2], y1[2];
-};
-template <class HalfChord>
-Crossings crossings_of(const double* X, const double* Y, std::size_t a0, std::size_t b0,
-                       std::size_t a1, std::size_t b1, HalfChord&& h_of) {
-  const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
-  const __m128d ex = _mm_sub_pd(_mm_set_pd(X[b1], X[b0]), ax);
-  const __m128d ey = _mm_sub_pd(_mm_set_pd(Y[b1], Y[b0]), ay);
-  const __m128d h = h_of(_mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)));
-  const __m128d half = _mm_set1_pd(0.5);
-  const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
-  const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
-  const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
-  Crossings c;
-  _mm_store_pd(c.x0, _mm_sub_pd(mx, hy));
-  _mm_store_pd(c.y0, _mm_add_pd(my, hx));
-  _mm_store_pd(c.x1, _mm_add_pd(mx, hy));
-  _mm_store_pd(c.y1, _mm_sub_pd(my, hx));
-  return c;
-}
-#endif
 
 // --- constant radius: a grid instead of the triangulation ------------------------------------
 //
@@ -405,18 +379,6 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   }
   static constexpr std::size_t kFixedNeighbours = 10;
 
-  // The vector loops: body(i) for i = 0, kStep, 2 kStep, ... below count, or below kFixed (a
-  // constant, so no loop exit to mispredict) when count is no more. The arrays they read hold
-  // entries past count that do not change their outcome.
-  template <std::size_t kStep, std::size_t kFixed, class Body>
-  static void for_each_step(std::size_t count, Body&& body) {
-    if (count <= kFixed) {
-      for (std::size_t i = 0; i < kFixed; i += kStep) body(i);
-    } else {
-      for (std::size_t i = 0; i < count; i += kStep) body(i);
-    }
-  }
-
   // The private corners of the sample at (wx, wy), from its neighbours.
   void compute_private(double wx, double wy, const Neighbours& nb, PrivateCorners& e) {
     const std::size_t n = nb.count;
@@ -455,9 +417,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
 #if defined(__SSE2__)
     // Two pairs at a time (the square roots and divisions dominate).
     for (; k + 1 < pairs; k += 2) {
-      const Crossings c = crossings_of(nx, ny, pi[k], pj[k], pi[k + 1], pj[k + 1], [](__m128d d2) {
-        return _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
-      });
+      const Crossings c = crossings_of(nx, ny, pi[k], pj[k], pi[k + 1], pj[k + 1], 1.0);
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       for (int l = 0; l < 2; ++l) {
         cx[cands] = x0[l];
@@ -470,12 +430,9 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     }
 #endif
     for (; k < pairs; ++k) {
-      const std::size_t i = pi[k], j = pj[k];
-      const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
-      const double h = std::sqrt(1 / d2 - 0.25);
-      const double mx = nx[i] + 0.5 * ex, my = ny[i] + 0.5 * ey;
-      const double x0 = mx - h * ey, y0 = my + h * ex;
-      const double x1 = mx + h * ey, y1 = my - h * ex;
+      Crossings c;
+      crossing_scalar(nx, ny, pi[k], pj[k], 1.0, c, 0);
+      const double x0 = c.x0[0], y0 = c.y0[0], x1 = c.x1[0], y1 = c.y1[0];
       cx[cands] = x0;
       cy[cands] = y0;
       cands += x0 * x0 + y0 * y0 <= kInside;
@@ -720,26 +677,9 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   bool far_from_centre(const Slot& u, const PrivateCorners& pu, const Slot& v) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
-#if defined(__SSE2__)
     // Four at a time, over all kMaxPrivate slots (those past count are finite floats: the
     // cache starts zeroed), masked to count.
-    const __m128 vx = _mm_set1_ps(dx), vy = _mm_set1_ps(dy), apart = _mm_set1_ps(kApart);
-    int far = 0;
-    for (int i = 0; i < kMaxPrivate; i += 4) {
-      const __m128 x = _mm_sub_ps(_mm_loadu_ps(pu.x + i), vx);
-      const __m128 y = _mm_sub_ps(_mm_loadu_ps(pu.y + i), vy);
-      const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
-      far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << i;
-    }
-    return (far & ((1 << pu.count) - 1)) != 0;
-#else
-    bool far = false;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const float x = pu.x[i] - dx, y = pu.y[i] - dy;
-      far |= x * x + y * y >= kApart;
-    }
-    return far;
-#endif
+    return any_far<kMaxPrivate>(pu.x, pu.y, pu.count, dx, dy, kApart);
   }
 
   // Whether a private corner of u and one of v are 2 r apart.
@@ -747,34 +687,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
                      const PrivateCorners& pv) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
-#if defined(__SSE2__)
-    const __m128 apart = _mm_set1_ps(kApart);
-    __m128 vx[kMaxPrivate / 4], vy[kMaxPrivate / 4];
-    for (int j = 0; j < kMaxPrivate / 4; ++j) {
-      vx[j] = _mm_loadu_ps(pv.x + 4 * j);
-      vy[j] = _mm_loadu_ps(pv.y + 4 * j);
-    }
-    int far = 0;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const __m128 ox = _mm_set1_ps(dx - pu.x[i]), oy = _mm_set1_ps(dy - pu.y[i]);
-      for (int j = 0; j < kMaxPrivate / 4; ++j) {
-        const __m128 x = _mm_add_ps(ox, vx[j]), y = _mm_add_ps(oy, vy[j]);
-        const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
-        far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << (4 * j);
-      }
-    }
-    return (far & ((1 << pv.count) - 1)) != 0;
-#else
-    bool far = false;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const float ox = dx - pu.x[i], oy = dy - pu.y[i];
-      for (std::uint32_t j = 0; j < pv.count; ++j) {
-        const float x = ox + pv.x[j], y = oy + pv.y[j];
-        far |= x * x + y * y >= kApart;
-      }
-    }
-    return far;
-#endif
+    return any_apart<kMaxPrivate>(pu.x, pu.y, pu.count, pv.x, pv.y, pv.count, dx, dy, kApart);
   }
 
   // Whether the private corners reject (u, v), u's in pu_ (from the cache entry eu, with its
@@ -1166,13 +1079,9 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     };
     std::size_t k = 0;
 #if defined(__SSE2__)
-    const __m128d r2 = _mm_set1_pd(r2_), quarter = _mm_set1_pd(0.25), zero = _mm_setzero_pd();
     for (; k + 1 < crossing; k += 2) {
       const std::size_t a0 = A[k], b0 = B[k], a1 = A[k + 1], b1 = B[k + 1];
-      // std::max(0.0, v) is v when 0 < v, else 0 (NaN too): _mm_max_pd(v, 0) likewise.
-      const Crossings c = crossings_of(X, Y, a0, b0, a1, b1, [&](__m128d d2) {
-        return _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
-      });
+      const Crossings c = crossings_of(X, Y, a0, b0, a1, b1, r2_);
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       emit(x0[0], y0[0], a0, b0);
       emit(x1[0], y1[0], a0, b0);
@@ -1182,12 +1091,10 @@ class GridSifter : CellIndex {  // CellIndex: the grid
 #endif
     for (; k < crossing; ++k) {
       const std::size_t a = A[k], b = B[k];
-      const double ex = X[b] - X[a], ey = Y[b] - Y[a];
-      const double d2 = ex * ex + ey * ey;
-      const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
-      const double mx = X[a] + 0.5 * ex, my = Y[a] + 0.5 * ey;
-      emit(mx - h * ey, my + h * ex, a, b);
-      emit(mx + h * ey, my - h * ex, a, b);
+      Crossings c;
+      crossing_scalar(X, Y, a, b, r2_, c, 0);
+      emit(c.x0[0], c.y0[0], a, b);
+      emit(c.x1[0], c.y1[0], a, b);
     }
     // ... in the domain and D_p ∪ D_q (in_void's first tests) ...
     const double bx0 = dom_x0_ - tolerance_, bx1 = dom_x1_ + tolerance_;
@@ -1241,29 +1148,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     cy[corners] = cy[corners + 2] = p_.y;
     cx[corners + 1] = -p_.x;
     cy[corners + 1] = -p_.y;
-    {
-      int far = 0;
-#if defined(__SSE2__)
-      const __m128d reach2 = _mm_set1_pd(reach2_);
-      for (std::size_t i = 0; i < corners; ++i) {
-        const __m128d vx = _mm_set1_pd(cx[i]), vy = _mm_set1_pd(cy[i]);
-        for (std::size_t j = i + 1; j < corners + 2; j += 2) {
-          const __m128d dx = _mm_sub_pd(_mm_loadu_pd(cx + j), vx);
-          const __m128d dy = _mm_sub_pd(_mm_loadu_pd(cy + j), vy);
-          const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-          far |= _mm_movemask_pd(_mm_cmpge_pd(d2, reach2));
-        }
-      }
-#else
-      for (std::size_t i = 0; i < corners; ++i) {
-        for (std::size_t j = i + 1; j < corners + 2; ++j) {
-          const double dx = cx[j] - cx[i], dy = cy[j] - cy[i];
-          far |= dx * dx + dy * dy >= reach2_;
-        }
-      }
-#endif
-      if (far) return false;
-    }
+    if (pairs_apart(cx, cy, corners, reach2_)) return false;
     for (std::size_t c = 0; c < corners; ++c) corners_.push(cx[c], cy[c]);
     const double extent = len + r_ + tolerance_;
     if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
