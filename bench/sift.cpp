@@ -11,8 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <string>
@@ -167,6 +167,14 @@ void speed(bool quick) {
         double(stats.pairs_tried) / double(points),
         100.0 * double(stats.pairs_replaced) / double(std::max<std::size_t>(1, stats.pairs_tried)),
         stats.passes);
+    auto rate = [](std::size_t hits, std::size_t lookups) {
+      return 100.0 * double(hits) / double(std::max<std::size_t>(1, lookups));
+    };
+    std::printf(
+        "%9s private-corner cache: %.1f%% of %zu lookups hit; neighbour lists: %.1f%% of %zu\n", "",
+        rate(stats.corner_cache_hits, stats.corner_cache_lookups), stats.corner_cache_lookups,
+        rate(stats.neighbour_list_hits, stats.neighbour_list_lookups),
+        stats.neighbour_list_lookups);
   }
   std::printf("\n");
 }

@@ -20,6 +20,7 @@
 #include "sift_corners.hpp"
 #include "sift_geometry.hpp"
 #include "sift_passes.hpp"
+#include "sift_private_corners.hpp"
 #include "sift_search.hpp"
 #include "sift_vector_loops.hpp"
 
@@ -123,11 +124,9 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     near_fx_.resize(partner_side * partner_side + 8);
     near_fy_.resize(partner_side * partner_side + 8);
     priv_y_.resize(cand_x_.size());
-    pc_cache_.resize(16 * 64);
     // update_private's box: a, b and c lie within 3 r, and 2 r (1 + 1e-5) around them.
     const std::size_t update_side = static_cast<std::size_t>(kUpdateCells * r * inv_side_) + 3;
     update_hits_.resize(update_side * update_side);
-    listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
     // A little more than try_pair's N (4 r^2 (1 + 1e-6)), so that the neighbours of p and q
     // hold all of N whatever the rounding (see try_pair); further disks do not reach D_w.
@@ -163,6 +162,13 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     alive_.reserve(input.size() + input.size() / 2 + 1);
     alive_.assign(samples_.size(), 1);
     return true;
+  }
+
+  void accelerator_counts(SiftStats& stats) const {
+    stats.corner_cache_lookups = cache_.lookups();
+    stats.corner_cache_hits = cache_.hits();
+    stats.neighbour_list_lookups = cache_.list_lookups();
+    stats.neighbour_list_hits = cache_.list_hits();
   }
 
   std::vector<Sample> run(SiftStats& stats) {
@@ -340,23 +346,12 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   // than in_void's, and nearly tangent circles, whose crossings are ill-conditioned, are left
   // out. (Crossings with w's own circle are never private in a maximal sample: the others
   // cover that circle.)
-  static constexpr int kMaxPrivate = 12;  // a multiple of 4 (the vector loops)
-  static constexpr std::uint16_t kNotListed = 0xFFFF;
-  static constexpr std::size_t kMaxListed = 24;  // neighbours' cells kept per cache entry
-  static constexpr double kFar = 1e9;            // in units of r
+  static constexpr int kMaxPrivate = PrivateCornerCache::kMaxPrivate;
+  static constexpr std::uint16_t kNotListed = PrivateCornerCache::kNotListed;
+  static constexpr double kFar = 1e9;  // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
   static constexpr float kApart = 4 * (1 + kApartFloatMargin);
-  struct PrivateCorners {
-    std::uint32_t cell = kNoIndex;  // whose corners these are; kNoIndex: none cached
-    std::uint16_t count = 0;
-    // All of them (up to kMaxPrivate), or what was left of them after a replacement nearby
-    // (those still private: a subset, so still sound, but perhaps too few to reject).
-    std::uint16_t complete = 0;
-    // How many neighbours' cells remember_neighbours kept (kNotListed: none, or a replacement
-    // came within 2 r since).
-    std::uint16_t listed = kNotListed;
-    float x[kMaxPrivate] = {}, y[kMaxPrivate] = {};  // relative to the sample, in units of r
-  };
+  using PrivateCorners = PrivateCornerCache::Entry;
   // Two doubles, for the loops the compiler does not vectorize by itself.
   using Pair = double __attribute__((vector_size(16)));
   using Mask = std::int64_t __attribute__((vector_size(16)));
@@ -509,20 +504,15 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     e.complete = 1;
   }
 
-  std::size_t pc_slot(std::size_t cx, std::size_t cy) const {
-    return ((cx & 15) << 6) | (cy & 63);
+  static std::size_t pc_slot(std::size_t cx, std::size_t cy) {
+    return PrivateCornerCache::slot(cx, cy);
   }
 
   // Keeps the cells of the neighbours nb just gathered for the sample of entry e (in `slot`),
   // so that visiting it later needs no scan while no replacement comes near it.
   void remember_neighbours(std::size_t slot, const Neighbours& nb, PrivateCorners& e) {
-    if (nb.count > kMaxListed) {
-      e.listed = kNotListed;
-      return;
-    }
-    std::memcpy(&listed_cells_[slot * kMaxListed], nb.cell.data(),
-                nb.count * sizeof(std::uint32_t));
-    e.listed = static_cast<std::uint16_t>(nb.count);
+    DCHECK_EQ(&e, &cache_.entry(slot));
+    cache_.remember(slot, nb.cell.data(), nb.count);
   }
 
   // The neighbours of w from the cells remember_neighbours kept (and update_private kept up to
@@ -600,7 +590,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     const std::uint32_t cell_c = static_cast<std::uint32_t>(cell_of(c.x, c.y));
     for (const Vec& gone : {a, b}) {
       const std::size_t cx = column_of(gone.x), cy = row_of(gone.y);
-      PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
+      PrivateCorners& e = cache_.entry(pc_slot(cx, cy));
       if (e.cell == cy * columns_ + cx) e.cell = kNoIndex;
     }
     const double reach = 2 * r_ * (1 + kNeighbourBox), reach2 = reach * reach;
@@ -619,12 +609,12 @@ class GridSifter : CellIndex {  // CellIndex: the grid
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const std::size_t slot = pc_slot(cx, cy);
         hits[found] = static_cast<std::uint16_t>(slot);
-        found += pc_cache_[slot].cell == cy * columns_ + cx;
+        found += cache_.entry(slot).cell == cy * columns_ + cx;
       }
     }
     for (std::size_t k = 0; k < found; ++k) {
       const std::size_t slot = hits[k];
-      PrivateCorners& e = pc_cache_[slot];
+      PrivateCorners& e = cache_.entry(slot);
       const Slot& w = grid_[e.cell];
       const Vec rel[3] = {{(a.x - w.x) * inv_r_, (a.y - w.y) * inv_r_},
                           {(b.x - w.x) * inv_r_, (b.y - w.y) * inv_r_},
@@ -647,7 +637,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
       e.count = kept;
       e.complete = 0;
       if (e.listed != kNotListed) {
-        std::uint32_t* list = &listed_cells_[slot * kMaxListed];
+        std::uint32_t* list = cache_.listed(slot);
         std::size_t m = 0;
         for (std::size_t i = 0; i < e.listed; ++i) {
           list[m] = list[i];
@@ -656,7 +646,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
         // As gather_neighbours tests it (c's slot holds c's coordinates).
         const double dx = c.x - w.x, dy = c.y - w.y;
         if (dx * dx + dy * dy < pc_reach2_) {
-          if (m == kMaxListed) {
+          if (m == PrivateCornerCache::kMaxListed) {
             e.listed = kNotListed;
             continue;
           }
@@ -697,8 +687,8 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     if (far_from_centre(u, pu_, v)) return true;
     const auto [vcx, vcy] = column_row(vcell);
     const std::size_t vslot = pc_slot(vcx, vcy);
-    PrivateCorners* ev = &pc_cache_[vslot];
-    if (ev->cell != vcell) {
+    PrivateCorners* ev = &cache_.entry(vslot);
+    if (!cache_.holds(vslot, vcell)) {
       gather_neighbours(v, nb_v_);
       ev->cell = vcell;
       compute_private(v.x, v.y, nb_v_, *ev);
@@ -715,7 +705,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     }
     if (!ev->complete) {
       if (ev->listed != kNotListed) {
-        neighbours_from_list(v, &listed_cells_[vslot * kMaxListed], ev->listed, nb_v_);
+        neighbours_from_list(v, cache_.listed(vslot), ev->listed, nb_v_);
       } else {
         gather_neighbours(v, nb_v_);
         remember_neighbours(vslot, nb_v_, *ev);
@@ -760,12 +750,11 @@ class GridSifter : CellIndex {  // CellIndex: the grid
             }
             const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
             const std::size_t uslot = pc_slot(cx, cy);
-            PrivateCorners& eu = pc_cache_[uslot];
-            const bool listed = eu.cell == ucell && eu.listed != kNotListed;
-            sweep_partners(su, cx, cy, listed ? &listed_cells_[uslot * kMaxListed] : nullptr,
-                           eu.listed);
+            PrivateCorners& eu = cache_.entry(uslot);
+            const bool listed = cache_.lists(uslot, ucell);
+            sweep_partners(su, cx, cy, listed ? cache_.listed(uslot) : nullptr, eu.listed);
             if (partner_count_ == 0) continue;
-            if (eu.cell != ucell) {
+            if (!cache_.holds(uslot, ucell)) {
               eu.cell = ucell;
               compute_private(su.x, su.y, nb_u_, eu);
             }
@@ -782,12 +771,11 @@ class GridSifter : CellIndex {  // CellIndex: the grid
               // u's neighbours and v's (when its cache entry remembers them) hold N.
               const auto [vcx, vcy] = column_row(vcell);
               const std::size_t vslot = pc_slot(vcx, vcy);
-              const PrivateCorners& ev = pc_cache_[vslot];
-              const bool v_listed = ev.cell == vcell && ev.listed != kNotListed;
-              const Outcome outcome = v_listed
-                                          ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
-                                                     &listed_cells_[vslot * kMaxListed], ev.listed)
-                                          : try_pair(su, v);
+              const PrivateCorners& ev = cache_.entry(vslot);
+              const bool v_listed = cache_.lists(vslot, vcell);
+              const Outcome outcome = v_listed ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
+                                                          cache_.listed(vslot), ev.listed)
+                                               : try_pair(su, v);
               count(outcome, stats);
               if (outcome == Outcome::replaced) {
                 const Sample& o = samples_.back();
@@ -1462,10 +1450,8 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   std::vector<double> cand_x_, cand_y_;
   std::vector<float> priv_x_, priv_y_;
   std::vector<float> near_fx_, near_fy_;  // compute_private's neighbours, in floats
-  std::vector<PrivateCorners> pc_cache_;
-  std::vector<std::uint32_t> listed_cells_;
-  std::vector<std::uint16_t>
-      update_hits_;  // update_private's scratch  // kMaxListed per entry of pc_cache_
+  PrivateCornerCache cache_;
+  std::vector<std::uint16_t> update_hits_;  // update_private's scratch
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
   PassProgress progress_{options_.progress};
@@ -1496,6 +1482,7 @@ bool sift_on_grid(std::span<const Sample> samples, double r, Domain domain,
   if (!grid.build()) return false;
   out = grid.run(stats);
   stats.method = SiftMethod::grid;
+  grid.accelerator_counts(stats);
   return true;
 }
 

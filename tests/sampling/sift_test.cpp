@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "sampling_fixtures.hpp"
@@ -153,6 +154,25 @@ TEST(Sift, GridEarlyRejectionsChangeNothing) {
     }
   }
   EXPECT_GT(replaced, 2000u);  // the comparison had something to compare
+}
+
+// The grid path's accelerators are measured, not claimed. On a 200 x 200 square (seed 1):
+// 40.5% of the private-corner lookups find the corners cached, 64.9% of the neighbour lookups
+// find remembered lists (bench_sift speed prints both at 1M points).
+TEST(Sift, GridAcceleratorsKeepTheirHitRates) {
+  ConstantSizing field(Domain{200, 200}, 1.0);
+  const std::vector<Sample> input = maximal_poisson_disk_sample(field, {});
+  SiftStats stats;
+  sift(input, field, {}, &stats);
+  ASSERT_EQ(stats.method, SiftMethod::grid);
+  ASSERT_GT(stats.corner_cache_lookups, input.size());
+  ASSERT_GT(stats.neighbour_list_lookups, input.size());
+  const double corner_rate = double(stats.corner_cache_hits) / double(stats.corner_cache_lookups);
+  const double list_rate = double(stats.neighbour_list_hits) / double(stats.neighbour_list_lookups);
+  EXPECT_GT(corner_rate, 0.35);
+  EXPECT_GT(list_rate, 0.6);
+  std::printf("private-corner cache hits %.1f%%, neighbour lists %.1f%%\n", 100 * corner_rate,
+              100 * list_rate);
 }
 
 TEST(Sift, SameInputAndSeedSameOutputOtherSeedOtherOutput) {

@@ -69,6 +69,11 @@ struct SiftStats {
   std::size_t passes = 0;
   std::size_t regions = 1;           // most regions a pass of the block path swept side by side
   bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
+  // The grid path's accelerators (sift_private_corners.hpp), for measuring them: lookups of
+  // the private-corner cache and how many found the sample's corners there; lookups of the
+  // remembered neighbour lists and how many found them (the others scanned the grid).
+  std::size_t corner_cache_lookups = 0, corner_cache_hits = 0;
+  std::size_t neighbour_list_lookups = 0, neighbour_list_hits = 0;
   SiftMethod method = SiftMethod::triangulation;
 };
 
