@@ -17,36 +17,15 @@
 
 #include "huge_page_allocator.hpp"
 #include "sift_common.hpp"
+#include "sift_corners.hpp"
+#include "sift_geometry.hpp"
+#include "sift_passes.hpp"
+#include "sift_private_corners.hpp"
+#include "sift_search.hpp"
+#include "sift_vector_loops.hpp"
 
 namespace stipple::sift_detail {
 namespace {
-
-#if defined(__SSE2__)
-// The crossings of two pairs of circles at once, (a0, b0) and (a1, b1), centres in X and Y:
-// h_of(d2) is the half chord over the distance for the squared distances d2. Each pair's point
-// left of the line from a to b in x0, y0, the other one in x1, y1.
-struct Crossings {
-  alignas(16) double x0[2], y0[2], x1[2], y1[2];
-};
-template <class HalfChord>
-Crossings crossings_of(const double* X, const double* Y, std::size_t a0, std::size_t b0,
-                       std::size_t a1, std::size_t b1, HalfChord&& h_of) {
-  const __m128d ax = _mm_set_pd(X[a1], X[a0]), ay = _mm_set_pd(Y[a1], Y[a0]);
-  const __m128d ex = _mm_sub_pd(_mm_set_pd(X[b1], X[b0]), ax);
-  const __m128d ey = _mm_sub_pd(_mm_set_pd(Y[b1], Y[b0]), ay);
-  const __m128d h = h_of(_mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)));
-  const __m128d half = _mm_set1_pd(0.5);
-  const __m128d mx = _mm_add_pd(ax, _mm_mul_pd(half, ex));
-  const __m128d my = _mm_add_pd(ay, _mm_mul_pd(half, ey));
-  const __m128d hx = _mm_mul_pd(h, ex), hy = _mm_mul_pd(h, ey);
-  Crossings c;
-  _mm_store_pd(c.x0, _mm_sub_pd(mx, hy));
-  _mm_store_pd(c.y0, _mm_add_pd(my, hx));
-  _mm_store_pd(c.x1, _mm_add_pd(mx, hy));
-  _mm_store_pd(c.y1, _mm_sub_pd(my, hx));
-  return c;
-}
-#endif
 
 // --- constant radius: a grid instead of the triangulation ------------------------------------
 //
@@ -81,6 +60,7 @@ class SampleStore {
   }
   std::size_t size() const { return input_.size() + added_.size(); }
   const Sample& operator[](std::size_t i) const {
+    DCHECK_LT(i, size());
     return i < input_.size() ? input_[i] : added_[i - input_.size()];
   }
   const Sample& back() const { return added_.back(); }  // only after a push_back
@@ -93,7 +73,7 @@ class SampleStore {
   detail::HugeVector<Sample> added_;
 };
 
-class GridSifter {
+class GridSifter : CellIndex {  // CellIndex: the grid
  public:
   GridSifter(std::span<const Sample> samples, double r, Domain domain, const SiftOptions& options)
       : options_(options),
@@ -103,18 +83,19 @@ class GridSifter {
         r2_(r * r),
         samples_(samples) {
     reach2_ = 4 * r2_ * (1 - kCoverMargin);
+    corners_.set_reach2(reach2_);
     // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
     // from any o inside D_p ∪ D_q.
-    gather2_ = 4 * r2_ * (1 + 1e-6);
-    cell_ = r / std::sqrt(2.0) * (1 - 1e-9);
-    inv_cell_ = 1 / cell_;
-    columns_ = static_cast<std::size_t>(domain_.width * inv_cell_) + 1;
+    gather2_ = 4 * r2_ * (1 + kPairGather);
+    cell_ = r / std::sqrt(2.0) * (1 - kCellShrink);
+    inv_side_ = 1 / cell_;
+    columns_ = static_cast<std::size_t>(domain_.width * inv_side_) + 1;
     inv_columns_ = 1.0 / double(columns_);
-    rows_ = static_cast<std::size_t>(domain_.height * inv_cell_) + 1;
-    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_cell_));
+    rows_ = static_cast<std::size_t>(domain_.height * inv_side_) + 1;
+    strip_rows_ = static_cast<std::size_t>(std::ceil(kSweepStrip * r * inv_side_));
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
-    const std::size_t pair_side = static_cast<std::size_t>(6.00001 * r * inv_cell_) + 3;
-    const std::size_t partner_side = static_cast<std::size_t>(4.00001 * r * inv_cell_) + 3;
+    const std::size_t pair_side = static_cast<std::size_t>(kPairCells * r * inv_side_) + 3;
+    const std::size_t partner_side = static_cast<std::size_t>(kPartnerCells * r * inv_side_) + 3;
     near_storage_.resize(pair_side * pair_side);
     partner_storage_.resize(2 * partner_side * partner_side);
     for (Neighbours* nb : {&nb_u_, &nb_v_}) {
@@ -143,15 +124,13 @@ class GridSifter {
     near_fx_.resize(partner_side * partner_side + 8);
     near_fy_.resize(partner_side * partner_side + 8);
     priv_y_.resize(cand_x_.size());
-    pc_cache_.resize(16 * 64);
     // update_private's box: a, b and c lie within 3 r, and 2 r (1 + 1e-5) around them.
-    const std::size_t update_side = static_cast<std::size_t>(7.0001 * r * inv_cell_) + 3;
+    const std::size_t update_side = static_cast<std::size_t>(kUpdateCells * r * inv_side_) + 3;
     update_hits_.resize(update_side * update_side);
-    listed_cells_.resize(pc_cache_.size() * kMaxListed);
     inv_r_ = 1 / r;
     // A little more than try_pair's N (4 r^2 (1 + 1e-6)), so that the neighbours of p and q
     // hold all of N whatever the rounding (see try_pair); further disks do not reach D_w.
-    pc_reach2_ = 4 * r2_ * (1 + 4e-6);
+    pc_reach2_ = 4 * r2_ * (1 + kNeighbourReach);
   }
 
   // Fills the grid; false when the grid would be too large for the input or two samples share
@@ -183,6 +162,13 @@ class GridSifter {
     alive_.reserve(input.size() + input.size() / 2 + 1);
     alive_.assign(samples_.size(), 1);
     return true;
+  }
+
+  void accelerator_counts(SiftStats& stats) const {
+    stats.corner_cache_lookups = cache_.lookups();
+    stats.corner_cache_hits = cache_.hits();
+    stats.neighbour_list_lookups = cache_.list_lookups();
+    stats.neighbour_list_hits = cache_.list_hits();
   }
 
   std::vector<Sample> run(SiftStats& stats) {
@@ -258,14 +244,6 @@ class GridSifter {
     float angle;
   };
 
-  std::size_t column_of(double x) const {
-    return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x * inv_cell_)));
-  }
-  std::size_t row_of(double y) const {
-    return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y * inv_cell_)));
-  }
-  std::size_t cell_of(double x, double y) const { return row_of(y) * columns_ + column_of(x); }
-
   // The sweep's cells in bit sets (dirty_bits_: Slot::dirty may be set, next_bits_:
   // Slot::next_dirty may be), a word per 64 rows of a strip's column, in sweep order.
   void mark(std::vector<std::uint64_t>& bits, std::size_t cell) {
@@ -282,12 +260,11 @@ class GridSifter {
 
   bool grid_valid() const {
     std::size_t alive = 0, occupied = 0;
-    for (std::size_t i = 0; i < samples_.size(); ++i) {
-      if (!alive_[i]) continue;
-      ++alive;
+    const bool in_own_cell = every_live(samples_.size(), alive_, alive, [this](std::size_t i) {
       const Slot& s = grid_[cell_of(samples_[i].x, samples_[i].y)];
-      if (s.index != i || s.x != samples_[i].x || s.y != samples_[i].y) return false;
-    }
+      return s.index == i && s.x == samples_[i].x && s.y == samples_[i].y;
+    });
+    if (!in_own_cell) return false;
     for (const Slot& s : grid_) occupied += s.index != kNoIndex;
     return alive == occupied;
   }
@@ -369,23 +346,12 @@ class GridSifter {
   // than in_void's, and nearly tangent circles, whose crossings are ill-conditioned, are left
   // out. (Crossings with w's own circle are never private in a maximal sample: the others
   // cover that circle.)
-  static constexpr int kMaxPrivate = 12;  // a multiple of 4 (the vector loops)
-  static constexpr std::uint16_t kNotListed = 0xFFFF;
-  static constexpr std::size_t kMaxListed = 24;  // neighbours' cells kept per cache entry
-  static constexpr double kFar = 1e9;            // in units of r
+  static constexpr int kMaxPrivate = PrivateCornerCache::kMaxPrivate;
+  static constexpr std::uint16_t kNotListed = PrivateCornerCache::kNotListed;
+  static constexpr double kFar = 1e9;  // in units of r
   // 2 r, in units of r, with room for the rounding of the corners' floats.
-  static constexpr float kApart = 4 * (1 + 1e-5f);
-  struct PrivateCorners {
-    std::uint32_t cell = kNoIndex;  // whose corners these are; kNoIndex: none cached
-    std::uint16_t count = 0;
-    // All of them (up to kMaxPrivate), or what was left of them after a replacement nearby
-    // (those still private: a subset, so still sound, but perhaps too few to reject).
-    std::uint16_t complete = 0;
-    // How many neighbours' cells remember_neighbours kept (kNotListed: none, or a replacement
-    // came within 2 r since).
-    std::uint16_t listed = kNotListed;
-    float x[kMaxPrivate] = {}, y[kMaxPrivate] = {};  // relative to the sample, in units of r
-  };
+  static constexpr float kApart = 4 * (1 + kApartFloatMargin);
+  using PrivateCorners = PrivateCornerCache::Entry;
   // Two doubles, for the loops the compiler does not vectorize by itself.
   using Pair = double __attribute__((vector_size(16)));
   using Mask = std::int64_t __attribute__((vector_size(16)));
@@ -408,18 +374,6 @@ class GridSifter {
   }
   static constexpr std::size_t kFixedNeighbours = 10;
 
-  // The vector loops: body(i) for i = 0, kStep, 2 kStep, ... below count, or below kFixed (a
-  // constant, so no loop exit to mispredict) when count is no more. The arrays they read hold
-  // entries past count that do not change their outcome.
-  template <std::size_t kStep, std::size_t kFixed, class Body>
-  static void for_each_step(std::size_t count, Body&& body) {
-    if (count <= kFixed) {
-      for (std::size_t i = 0; i < kFixed; i += kStep) body(i);
-    } else {
-      for (std::size_t i = 0; i < count; i += kStep) body(i);
-    }
-  }
-
   // The private corners of the sample at (wx, wy), from its neighbours.
   void compute_private(double wx, double wy, const Neighbours& nb, PrivateCorners& e) {
     const std::size_t n = nb.count;
@@ -428,8 +382,8 @@ class GridSifter {
     // Uncovered: |x - k|^2 >= r^2 (1 + margin) for every k but the two circles through x (for
     // which it is r^2 up to rounding, below the bound): at most two under it. (The margin
     // only has to exceed the rounding: a crossing left out only rejects fewer pairs here.)
-    constexpr double kInside = 1 - 1e-6;  // a crossing well inside D_w
-    constexpr double kTangent = 4 * (1 - 1e-6);
+    constexpr double kInside = 1 - kInsideCrossingMargin;  // a crossing well inside D_w
+    constexpr double kTangent = 4 * (1 - kTangentMargin);
     // Branch-free throughout: the outcomes are random. The pairs of circles that cross ...
     std::uint16_t* pi = pair_i_.data();
     std::uint16_t* pj = pair_j_.data();
@@ -458,9 +412,7 @@ class GridSifter {
 #if defined(__SSE2__)
     // Two pairs at a time (the square roots and divisions dominate).
     for (; k + 1 < pairs; k += 2) {
-      const Crossings c = crossings_of(nx, ny, pi[k], pj[k], pi[k + 1], pj[k + 1], [](__m128d d2) {
-        return _mm_sqrt_pd(_mm_sub_pd(_mm_div_pd(_mm_set1_pd(1.0), d2), _mm_set1_pd(0.25)));
-      });
+      const Crossings c = crossings_of(nx, ny, pi[k], pj[k], pi[k + 1], pj[k + 1], 1.0);
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       for (int l = 0; l < 2; ++l) {
         cx[cands] = x0[l];
@@ -473,12 +425,9 @@ class GridSifter {
     }
 #endif
     for (; k < pairs; ++k) {
-      const std::size_t i = pi[k], j = pj[k];
-      const double ex = nx[j] - nx[i], ey = ny[j] - ny[i], d2 = ex * ex + ey * ey;
-      const double h = std::sqrt(1 / d2 - 0.25);
-      const double mx = nx[i] + 0.5 * ex, my = ny[i] + 0.5 * ey;
-      const double x0 = mx - h * ey, y0 = my + h * ex;
-      const double x1 = mx + h * ey, y1 = my - h * ex;
+      Crossings c;
+      crossing_scalar(nx, ny, pi[k], pj[k], 1.0, c, 0);
+      const double x0 = c.x0[0], y0 = c.y0[0], x1 = c.x1[0], y1 = c.y1[0];
       cx[cands] = x0;
       cy[cands] = y0;
       cands += x0 * x0 + y0 * y0 <= kInside;
@@ -505,7 +454,7 @@ class GridSifter {
       fx[i] = static_cast<float>(nx[i]);
       fy[i] = static_cast<float>(ny[i]);
     }
-    constexpr float kClearFloat = 1 + 1e-5f;
+    constexpr float kClearFloat = 1 + kClearFloatMargin;
     const __m128 clear = _mm_set1_ps(kClearFloat);
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
@@ -527,7 +476,7 @@ class GridSifter {
       count += (_mm_cvtsi128_si32(under) <= 2) & in;
     }
 #else
-    constexpr double kClear = 1 + 1e-8;
+    constexpr double kClear = 1 + kClearDoubleMargin;
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
       // Two neighbours at a time (the lists end with a far sentinel, see Neighbours).
@@ -555,20 +504,15 @@ class GridSifter {
     e.complete = 1;
   }
 
-  std::size_t pc_slot(std::size_t cx, std::size_t cy) const {
-    return ((cx & 15) << 6) | (cy & 63);
+  static std::size_t pc_slot(std::size_t cx, std::size_t cy) {
+    return PrivateCornerCache::slot(cx, cy);
   }
 
   // Keeps the cells of the neighbours nb just gathered for the sample of entry e (in `slot`),
   // so that visiting it later needs no scan while no replacement comes near it.
   void remember_neighbours(std::size_t slot, const Neighbours& nb, PrivateCorners& e) {
-    if (nb.count > kMaxListed) {
-      e.listed = kNotListed;
-      return;
-    }
-    std::memcpy(&listed_cells_[slot * kMaxListed], nb.cell.data(),
-                nb.count * sizeof(std::uint32_t));
-    e.listed = static_cast<std::uint16_t>(nb.count);
+    DCHECK_EQ(&e, &cache_.entry(slot));
+    cache_.remember(slot, nb.cell.data(), nb.count);
   }
 
   // The neighbours of w from the cells remember_neighbours kept (and update_private kept up to
@@ -608,7 +552,7 @@ class GridSifter {
   }
   template <class Row, class Each>
   void gather_neighbours(const Slot& w, Neighbours& nb, Row&& row_of_cells, Each&& each) {
-    const double reach = 2 * r_ * (1 + 3e-6);  // covers pc_reach2_
+    const double reach = 2 * r_ * (1 + kNeighbourScan);  // covers pc_reach2_
     const std::size_t cx0 = column_of(w.x - reach), cx1 = column_of(w.x + reach);
     const std::size_t cy0 = row_of(w.y - reach), cy1 = row_of(w.y + reach);
     double* nx = nb.x.data();
@@ -646,15 +590,16 @@ class GridSifter {
     const std::uint32_t cell_c = static_cast<std::uint32_t>(cell_of(c.x, c.y));
     for (const Vec& gone : {a, b}) {
       const std::size_t cx = column_of(gone.x), cy = row_of(gone.y);
-      PrivateCorners& e = pc_cache_[pc_slot(cx, cy)];
+      PrivateCorners& e = cache_.entry(pc_slot(cx, cy));
       if (e.cell == cy * columns_ + cx) e.cell = kNoIndex;
     }
-    const double reach = 2 * r_ * (1 + 1e-5), reach2 = reach * reach;
+    const double reach = 2 * r_ * (1 + kNeighbourBox), reach2 = reach * reach;
     const std::size_t cx0 = column_of(std::min({a.x, b.x, c.x}) - reach);
     const std::size_t cx1 = column_of(std::max({a.x, b.x, c.x}) + reach);
     const std::size_t cy0 = row_of(std::min({a.y, b.y, c.y}) - reach);
     const std::size_t cy1 = row_of(std::max({a.y, b.y, c.y}) + reach);
-    constexpr float kNear = 1 + 1e-4f;  // on or inside a circle, with room for the floats
+    constexpr float kNear =
+        1 + kNearFloatMargin;  // on or inside a circle, with room for the floats
     // The cells' cache entries, without a branch per cell (a third of them are occupied).
     const std::size_t box = (cx1 - cx0 + 1) * (cy1 - cy0 + 1);
     if (update_hits_.size() < box) update_hits_.resize(box);
@@ -664,12 +609,12 @@ class GridSifter {
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
         const std::size_t slot = pc_slot(cx, cy);
         hits[found] = static_cast<std::uint16_t>(slot);
-        found += pc_cache_[slot].cell == cy * columns_ + cx;
+        found += cache_.entry(slot).cell == cy * columns_ + cx;
       }
     }
     for (std::size_t k = 0; k < found; ++k) {
       const std::size_t slot = hits[k];
-      PrivateCorners& e = pc_cache_[slot];
+      PrivateCorners& e = cache_.entry(slot);
       const Slot& w = grid_[e.cell];
       const Vec rel[3] = {{(a.x - w.x) * inv_r_, (a.y - w.y) * inv_r_},
                           {(b.x - w.x) * inv_r_, (b.y - w.y) * inv_r_},
@@ -692,7 +637,7 @@ class GridSifter {
       e.count = kept;
       e.complete = 0;
       if (e.listed != kNotListed) {
-        std::uint32_t* list = &listed_cells_[slot * kMaxListed];
+        std::uint32_t* list = cache_.listed(slot);
         std::size_t m = 0;
         for (std::size_t i = 0; i < e.listed; ++i) {
           list[m] = list[i];
@@ -701,7 +646,7 @@ class GridSifter {
         // As gather_neighbours tests it (c's slot holds c's coordinates).
         const double dx = c.x - w.x, dy = c.y - w.y;
         if (dx * dx + dy * dy < pc_reach2_) {
-          if (m == kMaxListed) {
+          if (m == PrivateCornerCache::kMaxListed) {
             e.listed = kNotListed;
             continue;
           }
@@ -722,26 +667,9 @@ class GridSifter {
   bool far_from_centre(const Slot& u, const PrivateCorners& pu, const Slot& v) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
-#if defined(__SSE2__)
     // Four at a time, over all kMaxPrivate slots (those past count are finite floats: the
     // cache starts zeroed), masked to count.
-    const __m128 vx = _mm_set1_ps(dx), vy = _mm_set1_ps(dy), apart = _mm_set1_ps(kApart);
-    int far = 0;
-    for (int i = 0; i < kMaxPrivate; i += 4) {
-      const __m128 x = _mm_sub_ps(_mm_loadu_ps(pu.x + i), vx);
-      const __m128 y = _mm_sub_ps(_mm_loadu_ps(pu.y + i), vy);
-      const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
-      far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << i;
-    }
-    return (far & ((1 << pu.count) - 1)) != 0;
-#else
-    bool far = false;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const float x = pu.x[i] - dx, y = pu.y[i] - dy;
-      far |= x * x + y * y >= kApart;
-    }
-    return far;
-#endif
+    return any_far<kMaxPrivate>(pu.x, pu.y, pu.count, dx, dy, kApart);
   }
 
   // Whether a private corner of u and one of v are 2 r apart.
@@ -749,34 +677,7 @@ class GridSifter {
                      const PrivateCorners& pv) const {
     const float dx = static_cast<float>((v.x - u.x) * inv_r_);
     const float dy = static_cast<float>((v.y - u.y) * inv_r_);
-#if defined(__SSE2__)
-    const __m128 apart = _mm_set1_ps(kApart);
-    __m128 vx[kMaxPrivate / 4], vy[kMaxPrivate / 4];
-    for (int j = 0; j < kMaxPrivate / 4; ++j) {
-      vx[j] = _mm_loadu_ps(pv.x + 4 * j);
-      vy[j] = _mm_loadu_ps(pv.y + 4 * j);
-    }
-    int far = 0;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const __m128 ox = _mm_set1_ps(dx - pu.x[i]), oy = _mm_set1_ps(dy - pu.y[i]);
-      for (int j = 0; j < kMaxPrivate / 4; ++j) {
-        const __m128 x = _mm_add_ps(ox, vx[j]), y = _mm_add_ps(oy, vy[j]);
-        const __m128 d2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
-        far |= _mm_movemask_ps(_mm_cmpge_ps(d2, apart)) << (4 * j);
-      }
-    }
-    return (far & ((1 << pv.count) - 1)) != 0;
-#else
-    bool far = false;
-    for (std::uint32_t i = 0; i < pu.count; ++i) {
-      const float ox = dx - pu.x[i], oy = dy - pu.y[i];
-      for (std::uint32_t j = 0; j < pv.count; ++j) {
-        const float x = ox + pv.x[j], y = oy + pv.y[j];
-        far |= x * x + y * y >= kApart;
-      }
-    }
-    return far;
-#endif
+    return any_apart<kMaxPrivate>(pu.x, pu.y, pu.count, pv.x, pv.y, pv.count, dx, dy, kApart);
   }
 
   // Whether the private corners reject (u, v), u's in pu_ (from the cache entry eu, with its
@@ -786,8 +687,8 @@ class GridSifter {
     if (far_from_centre(u, pu_, v)) return true;
     const auto [vcx, vcy] = column_row(vcell);
     const std::size_t vslot = pc_slot(vcx, vcy);
-    PrivateCorners* ev = &pc_cache_[vslot];
-    if (ev->cell != vcell) {
+    PrivateCorners* ev = &cache_.entry(vslot);
+    if (!cache_.holds(vslot, vcell)) {
       gather_neighbours(v, nb_v_);
       ev->cell = vcell;
       compute_private(v.x, v.y, nb_v_, *ev);
@@ -804,7 +705,7 @@ class GridSifter {
     }
     if (!ev->complete) {
       if (ev->listed != kNotListed) {
-        neighbours_from_list(v, &listed_cells_[vslot * kMaxListed], ev->listed, nb_v_);
+        neighbours_from_list(v, cache_.listed(vslot), ev->listed, nb_v_);
       } else {
         gather_neighbours(v, nb_v_);
         remember_neighbours(vslot, nb_v_, *ev);
@@ -816,10 +717,7 @@ class GridSifter {
   }
 
   void report(double fraction, const SiftStats& stats) {
-    if (!options_.progress) return;
-    const double f = 1.0 - (1.0 - fraction) / double(stats.passes * stats.passes);
-    reported_ = std::max(reported_, std::min(0.99, f));
-    options_.progress(reported_);
+    if (progress_.enabled()) progress_.report(fraction, stats.passes);
   }
 
   void count(Outcome outcome, SiftStats& stats) {
@@ -852,12 +750,11 @@ class GridSifter {
             }
             const std::uint32_t ucell = static_cast<std::uint32_t>(cy * columns_ + cx);
             const std::size_t uslot = pc_slot(cx, cy);
-            PrivateCorners& eu = pc_cache_[uslot];
-            const bool listed = eu.cell == ucell && eu.listed != kNotListed;
-            sweep_partners(su, cx, cy, listed ? &listed_cells_[uslot * kMaxListed] : nullptr,
-                           eu.listed);
+            PrivateCorners& eu = cache_.entry(uslot);
+            const bool listed = cache_.lists(uslot, ucell);
+            sweep_partners(su, cx, cy, listed ? cache_.listed(uslot) : nullptr, eu.listed);
             if (partner_count_ == 0) continue;
-            if (eu.cell != ucell) {
+            if (!cache_.holds(uslot, ucell)) {
               eu.cell = ucell;
               compute_private(su.x, su.y, nb_u_, eu);
             }
@@ -874,12 +771,11 @@ class GridSifter {
               // u's neighbours and v's (when its cache entry remembers them) hold N.
               const auto [vcx, vcy] = column_row(vcell);
               const std::size_t vslot = pc_slot(vcx, vcy);
-              const PrivateCorners& ev = pc_cache_[vslot];
-              const bool v_listed = ev.cell == vcell && ev.listed != kNotListed;
-              const Outcome outcome = v_listed
-                                          ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
-                                                     &listed_cells_[vslot * kMaxListed], ev.listed)
-                                          : try_pair(su, v);
+              const PrivateCorners& ev = cache_.entry(vslot);
+              const bool v_listed = cache_.lists(vslot, vcell);
+              const Outcome outcome = v_listed ? try_pair(su, v, nb_u_.cell.data(), nb_u_.count,
+                                                          cache_.listed(vslot), ev.listed)
+                                               : try_pair(su, v);
               count(outcome, stats);
               if (outcome == Outcome::replaced) {
                 const Sample& o = samples_.back();
@@ -969,20 +865,8 @@ class GridSifter {
   // See GridSifter's add_corner twin in Sifter: false when two points of the void are too far
   // apart for one disk; p's and q's centres are in the void too and checked against.
   bool add_corner(double x, double y) {
-    for (const Vec& c : corners_) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
-      const double dx = c.x - x, dy = c.y - y;
-      if (dx * dx + dy * dy >= reach2_) return false;
-    }
-    corners_.push_back({x, y});
-    box_x0_ = std::min(box_x0_, x);
-    box_x1_ = std::max(box_x1_, x);
-    box_y0_ = std::min(box_y0_, y);
-    box_y1_ = std::max(box_y1_, y);
-    return true;
+    if (corners_.apart(p_, x, y) || corners_.apart(Vec{-p_.x, -p_.y}, x, y)) return false;
+    return corners_.add(x, y);
   }
 
   // The crossings of two circles of radius r centred at a and b that lie in the void.
@@ -1005,35 +889,12 @@ class GridSifter {
   // The crossings of circle c with the rectangle's sides, and the rectangle's corners, that
   // lie in the void.
   bool add_border_corners() {
-    auto side = [&](const Vec& c, std::uint32_t index) {
-      for (double x : {dom_x0_, dom_x1_}) {
-        const double dx = x - c.x, h2 = r2_ - dx * dx;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double y : {c.y - h, c.y + h}) {
-          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      for (double y : {dom_y0_, dom_y1_}) {
-        const double dy = y - c.y, h2 = r2_ - dy * dy;
-        if (h2 < 0) continue;
-        const double h = std::sqrt(h2);
-        for (double x : {c.x - h, c.x + h}) {
-          if (in_void(x, y, index, kNoIndex) && !add_corner(x, y)) return false;
-        }
-      }
-      return true;
-    };
-    for (double x : {dom_x0_, dom_x1_}) {
-      for (double y : {dom_y0_, dom_y1_}) {
-        if (in_void(x, y, kNoIndex, kNoIndex) && !add_corner(x, y)) return false;
-      }
-    }
-    if (!side(p_, kNoIndex) || !side(Vec{-p_.x, -p_.y}, kNoIndex)) return false;
-    for (const Disk& k : near_) {
-      if (!side(Vec{k.x, k.y}, k.index)) return false;
-    }
-    return true;
+    const Circle pair[2] = {Circle{p_.x, p_.y, r2_, kNoIndex}, Circle{-p_.x, -p_.y, r2_, kNoIndex}};
+    return sift_detail::add_border_corners(
+        dom_x0_, dom_y0_, dom_x1_, dom_y1_,
+        [this](double x, double y, std::uint32_t index) { return in_void(x, y, index, kNoIndex); },
+        [this](double x, double y) { return add_corner(x, y); }, pair, near_,
+        [this](const Disk&) { return r2_; });
   }
 
   // The pseudo-angle of every disk of N about the midpoint, from the axis through p and q, and
@@ -1087,17 +948,10 @@ class GridSifter {
     std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
       return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
     });
-    if (n >= 2) {
-      ring_by_axis(near_, ring_);
-      for (const auto& [axis, i] : ring_) {
-        const Disk& a = near_[i];
-        const Disk& b = near_[i + 1 == n ? 0 : i + 1];
-        if ((a.index == done[0][0] && b.index == done[0][1]) ||
-            (a.index == done[1][0] && b.index == done[1][1])) {
-          continue;
-        }
-        if (!add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i)) return false;
-      }
+    if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t i) {
+          return add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i);
+        })) {
+      return false;
     }
     const Vec q{-p_.x, -p_.y};
     if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
@@ -1213,13 +1067,9 @@ class GridSifter {
     };
     std::size_t k = 0;
 #if defined(__SSE2__)
-    const __m128d r2 = _mm_set1_pd(r2_), quarter = _mm_set1_pd(0.25), zero = _mm_setzero_pd();
     for (; k + 1 < crossing; k += 2) {
       const std::size_t a0 = A[k], b0 = B[k], a1 = A[k + 1], b1 = B[k + 1];
-      // std::max(0.0, v) is v when 0 < v, else 0 (NaN too): _mm_max_pd(v, 0) likewise.
-      const Crossings c = crossings_of(X, Y, a0, b0, a1, b1, [&](__m128d d2) {
-        return _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(_mm_div_pd(r2, d2), quarter), zero));
-      });
+      const Crossings c = crossings_of(X, Y, a0, b0, a1, b1, r2_);
       const double *x0 = c.x0, *y0 = c.y0, *x1 = c.x1, *y1 = c.y1;
       emit(x0[0], y0[0], a0, b0);
       emit(x1[0], y1[0], a0, b0);
@@ -1229,12 +1079,10 @@ class GridSifter {
 #endif
     for (; k < crossing; ++k) {
       const std::size_t a = A[k], b = B[k];
-      const double ex = X[b] - X[a], ey = Y[b] - Y[a];
-      const double d2 = ex * ex + ey * ey;
-      const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));
-      const double mx = X[a] + 0.5 * ex, my = Y[a] + 0.5 * ey;
-      emit(mx - h * ey, my + h * ex, a, b);
-      emit(mx + h * ey, my - h * ex, a, b);
+      Crossings c;
+      crossing_scalar(X, Y, a, b, r2_, c, 0);
+      emit(c.x0[0], c.y0[0], a, b);
+      emit(c.x1[0], c.y1[0], a, b);
     }
     // ... in the domain and D_p ∪ D_q (in_void's first tests) ...
     const double bx0 = dom_x0_ - tolerance_, bx1 = dom_x1_ + tolerance_;
@@ -1288,36 +1136,8 @@ class GridSifter {
     cy[corners] = cy[corners + 2] = p_.y;
     cx[corners + 1] = -p_.x;
     cy[corners + 1] = -p_.y;
-    {
-      int far = 0;
-#if defined(__SSE2__)
-      const __m128d reach2 = _mm_set1_pd(reach2_);
-      for (std::size_t i = 0; i < corners; ++i) {
-        const __m128d vx = _mm_set1_pd(cx[i]), vy = _mm_set1_pd(cy[i]);
-        for (std::size_t j = i + 1; j < corners + 2; j += 2) {
-          const __m128d dx = _mm_sub_pd(_mm_loadu_pd(cx + j), vx);
-          const __m128d dy = _mm_sub_pd(_mm_loadu_pd(cy + j), vy);
-          const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-          far |= _mm_movemask_pd(_mm_cmpge_pd(d2, reach2));
-        }
-      }
-#else
-      for (std::size_t i = 0; i < corners; ++i) {
-        for (std::size_t j = i + 1; j < corners + 2; ++j) {
-          const double dx = cx[j] - cx[i], dy = cy[j] - cy[i];
-          far |= dx * dx + dy * dy >= reach2_;
-        }
-      }
-#endif
-      if (far) return false;
-    }
-    for (std::size_t c = 0; c < corners; ++c) {
-      corners_.push_back({cx[c], cy[c]});
-      box_x0_ = std::min(box_x0_, cx[c]);
-      box_x1_ = std::max(box_x1_, cx[c]);
-      box_y0_ = std::min(box_y0_, cy[c]);
-      box_y1_ = std::max(box_y1_, cy[c]);
-    }
+    if (pairs_apart(cx, cy, corners, reach2_)) return false;
+    for (std::size_t c = 0; c < corners; ++c) corners_.push(cx[c], cy[c]);
     const double extent = len + r_ + tolerance_;
     if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
       if (!add_border_corners()) return false;
@@ -1373,7 +1193,7 @@ class GridSifter {
         const double dx = o.x - k.x, dy = o.y - k.y;
         if (dx * dx + dy * dy < apart) return 0;
       }
-      for (const Vec& c : corners_) {
+      for (const Vec& c : corners_.points()) {
         const double dx = c.x - o.x, dy = c.y - o.y;
         worst = std::max(worst, dx * dx + dy * dy);
         if (worst >= limit) return 0;
@@ -1383,7 +1203,7 @@ class GridSifter {
     auto far_in_void = [&](double cx, double cy, std::uint32_t index, std::size_t start) {
       const double dx = cx - o.x, dy = cy - o.y;
       const double d2 = dx * dx + dy * dy;
-      if (!(d2 > 1e-24 * r2_)) return true;
+      if (!(d2 > kDegenerateDistance2 * r2_)) return true;
       const double s = r_ / std::sqrt(d2);
       return in_void(cx + s * dx, cy + s * dy, index, kNoIndex, start);
     };
@@ -1470,17 +1290,14 @@ class GridSifter {
 
   // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
   void corner_hull() {
-    convex_hull(corners_, hull_, hull_out_);
+    convex_hull(corners_.points(), hull_, hull_out_);
   }
 
   // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
   // o can be within reach of the extreme corners (it must cover them all).
   bool resample(Vec& found) {
-    double x0 = box_x0_, y0 = box_y0_, x1 = box_x1_, y1 = box_y1_;
-    if (!cut_to_reach(x0, y0, x1, y1, r_)) return false;
-    const double gx0 = x0 + origin_.x, gy0 = y0 + origin_.y;
-    return quadtree_search(
-        gx0, gy0, std::max(x1 - x0, y1 - y0), rng_, options_.placement, squares_, children_,
+    return search_corner_box(
+        corners_, origin_, r_, rng_, options_.placement, squares_, children_,
         [this](double x, double y, double side) { return square_survives(x, y, side); },
         [this](double x, double y) { return judge(x, y); }, found);
   }
@@ -1521,7 +1338,7 @@ class GridSifter {
       // the scan's disks, in the scan's order, from the same slots, so to the same bits.
       bool listed = list_p != nullptr;
       if (listed) {
-        const double box_reach = 2 * r_ * (1 + 1e-5);
+        const double box_reach = 2 * r_ * (1 + kNeighbourBox);
         const std::size_t bx0 = column_of(std::min(sp.x, sq.x) - box_reach);
         const std::size_t by0 = row_of(std::min(sp.y, sq.y) - box_reach);
         std::uint64_t bits[4] = {0, 0, 0, 0};  // 16 columns by 16 rows (N needs 11 by 11)
@@ -1546,7 +1363,8 @@ class GridSifter {
         }
       }
       if (!listed) {  // otherwise, a scan of the cells the two disks of radius 2 r reach
-        const double reach = 2 * r_ * (1 + 1e-6), reach2 = reach * reach, slack = 1e-6 * r_;
+        const double reach = 2 * r_ * (1 + kPairScan), reach2 = reach * reach,
+                     slack = kPairScan * r_;
         const std::size_t cy0 = row_of(std::min(sp.y, sq.y) - reach);
         const std::size_t cy1 = row_of(std::max(sp.y, sq.y) + reach);
         for (std::size_t cy = cy0; cy <= cy1; ++cy) {
@@ -1570,18 +1388,11 @@ class GridSifter {
     }
     if (conflict) return Outcome::kept;
     corners_.clear();
-    box_x0_ = box_y0_ = std::numeric_limits<double>::infinity();
-    box_x1_ = box_y1_ = -std::numeric_limits<double>::infinity();
     // The centres are in the void: the corners' box holds them too.
-    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) {
-      box_x0_ = std::min(box_x0_, c.x);
-      box_x1_ = std::max(box_x1_, c.x);
-      box_y0_ = std::min(box_y0_, c.y);
-      box_y1_ = std::max(box_y1_, c.y);
-    }
+    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) corners_.extend_box(c.x, c.y);
     if (!find_corners_all()) return Outcome::kept;
-    corners_.push_back(p_);
-    corners_.push_back({-p_.x, -p_.y});
+    corners_.push(p_.x, p_.y);
+    corners_.push(-p_.x, -p_.y);
     if (soa_) {
       corners_soa();  // judge and square_survives' vector loops test all corners
     } else {
@@ -1591,6 +1402,8 @@ class GridSifter {
     if (!resample(o)) return Outcome::kept;
     // The new point's cell is empty once p and q are gone (o is more than r from the others).
     const std::size_t cell = cell_of(o.x, o.y);
+    DCHECK(domain_.contains(o.x, o.y));
+    DCHECK_LT(cell, grid_.size());
     const std::uint32_t there = grid_[cell].index;
     if (there != kNoIndex && there != p && there != q) return Outcome::kept;
     grid_[cell_p] = Slot{};
@@ -1614,8 +1427,8 @@ class GridSifter {
   Domain domain_;
   Rng rng_;
   double r_, r2_, reach2_ = 0, gather2_ = 0;
-  double cell_ = 0, inv_cell_ = 0;
-  std::size_t columns_ = 0, rows_ = 0, strip_rows_ = 1;
+  double cell_ = 0;
+  std::size_t strip_rows_ = 1;
   // The grid is scanned a few rows at a time, 40 kB apart at a million points: in huge pages,
   // a scan misses the TLB far less, and filling them faults once per 2 MiB.
   SampleStore samples_;
@@ -1637,13 +1450,11 @@ class GridSifter {
   std::vector<double> cand_x_, cand_y_;
   std::vector<float> priv_x_, priv_y_;
   std::vector<float> near_fx_, near_fy_;  // compute_private's neighbours, in floats
-  std::vector<PrivateCorners> pc_cache_;
-  std::vector<std::uint32_t> listed_cells_;
-  std::vector<std::uint16_t>
-      update_hits_;  // update_private's scratch  // kMaxListed per entry of pc_cache_
+  PrivateCornerCache cache_;
+  std::vector<std::uint16_t> update_hits_;  // update_private's scratch
   PrivateCorners pu_;
   std::vector<PairKey> pairs_;
-  double reported_ = 0;
+  PassProgress progress_{options_.progress};
 
   // Scratch of one pair.
   Vec origin_, p_;
@@ -1655,12 +1466,12 @@ class GridSifter {
   std::vector<std::uint64_t> cand_skip_, key_;  // ... and each crossing's two circles
   std::span<Disk> near_;                        // N, in near_storage_
   std::vector<std::pair<double, std::uint32_t>> ring_;
-  std::vector<Vec> corners_, hull_, hull_out_;
+  std::vector<Vec> hull_, hull_out_;
+  CornerSet corners_;
   // corners_ in columns, for the vector loops (corners_soa).
   std::vector<double> kx_, ky_;
   std::size_t corner_count_ = 0;
   std::vector<Square> squares_, children_;
-  double box_x0_ = 0, box_y0_ = 0, box_x1_ = 0, box_y1_ = 0;
 };
 
 }  // namespace
@@ -1671,6 +1482,7 @@ bool sift_on_grid(std::span<const Sample> samples, double r, Domain domain,
   if (!grid.build()) return false;
   out = grid.run(stats);
   stats.method = SiftMethod::grid;
+  grid.accelerator_counts(stats);
   return true;
 }
 
