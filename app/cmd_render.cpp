@@ -219,7 +219,7 @@ int run_render(RenderArgs& args) {
   for (const fs::path target : args.outputs) {
     if (renderer::output_format(target) == renderer::OutputFormat::raster) {
       const auto raster = renderer::raster_size(result.page);
-      if (std::uint64_t(raster.width) * raster.height > renderer::max_raster_pixels) {
+      if (std::uint64_t(raster.width) * raster.height > renderer::max_raster_pixels_for(target)) {
         throw CommandError(exit_usage, target.string() + ": a raster of " +
                                            std::to_string(raster.width) + " x " +
                                            std::to_string(raster.height) +

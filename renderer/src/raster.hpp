@@ -43,17 +43,20 @@ inline double corner_area(double u, double pu, double v, double a, double pa, do
 
 }  // namespace detail
 
-/// Calls `pixel(x, y, coverage)` for every pixel of the width x height raster that the disk of
-/// center (cx, cy) and radius r overlaps, coverage in (0, 1] being the exact area of their
-/// intersection (up to rounding); each pixel at most once, row by row, left to right. Nothing
-/// for a disk that is not finite or has r <= 0. O(pixels covered).
+/// Calls `pixel(x, y, coverage)` for every pixel of rows [row_begin, row_end) of a raster
+/// `width` pixels wide that the disk of center (cx, cy) and radius r overlaps, coverage in
+/// (0, 1] being the exact area of their intersection (up to rounding); each pixel at most once,
+/// row by row, left to right. A row's coverages do not depend on the row range (a raster drawn
+/// in bands gets the bytes of one drawn whole). Nothing for a disk that is not finite or has
+/// r <= 0. O(pixels covered).
 template <class Pixel>
-void disk_coverage(double cx, double cy, double r, int width, int height, Pixel&& pixel) {
+void disk_coverage(double cx, double cy, double r, int width, int row_begin, int row_end,
+                   Pixel&& pixel) {
   if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(r) && r > 0)) return;
   const double r2 = r * r;
   const double quarter = 0.25 * std::numbers::pi * r2;
-  const int y_begin = detail::index(std::floor(cy - r), 0, height);
-  const int y_end = detail::index(std::ceil(cy + r), 0, height);
+  const int y_begin = detail::index(std::floor(cy - r), row_begin, row_end);
+  const int y_end = detail::index(std::ceil(cy + r), row_begin, row_end);
   const int x_begin = detail::index(std::floor(cx - r), 0, width);
   const int x_end = detail::index(std::ceil(cx + r), 0, width);
   if (x_begin >= x_end || y_begin >= y_end) return;
@@ -121,15 +124,22 @@ void disk_coverage(double cx, double cy, double r, int width, int height, Pixel&
   }
 }
 
+/// The same on the whole width x height raster.
+template <class Pixel>
+void disk_coverage(double cx, double cy, double r, int width, int height, Pixel&& pixel) {
+  disk_coverage(cx, cy, r, width, 0, height, pixel);
+}
+
 /// Like disk_coverage, for the axis-aligned square [cx - h, cx + h] x [cy - h, cy + h].
 template <class Pixel>
-void square_coverage(double cx, double cy, double h, int width, int height, Pixel&& pixel) {
+void square_coverage(double cx, double cy, double h, int width, int row_begin, int row_end,
+                     Pixel&& pixel) {
   if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(h) && h > 0)) return;
   const double x0 = cx - h, x1 = cx + h, y0 = cy - h, y1 = cy + h;
   const int i_begin = detail::index(std::floor(x0), 0, width);
   const int i_end = detail::index(std::ceil(x1), 0, width);
-  const int j_begin = detail::index(std::floor(y0), 0, height);
-  const int j_end = detail::index(std::ceil(y1), 0, height);
+  const int j_begin = detail::index(std::floor(y0), row_begin, row_end);
+  const int j_end = detail::index(std::ceil(y1), row_begin, row_end);
   const auto overlap = [](double lo, double hi, int k) {
     return std::max(0.0, std::min(hi, k + 1.0) - std::max(lo, double(k)));
   };
@@ -141,6 +151,12 @@ void square_coverage(double cx, double cy, double h, int width, int height, Pixe
       if (c > 0) pixel(i, j, std::min(1.0, c));
     }
   }
+}
+
+/// The same on the whole width x height raster.
+template <class Pixel>
+void square_coverage(double cx, double cy, double h, int width, int height, Pixel&& pixel) {
+  square_coverage(cx, cy, h, width, 0, height, pixel);
 }
 
 /// Coverage in (0, 1] as the 8-bit alpha that Cairo's compositing would use (0 means skip).

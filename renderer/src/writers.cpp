@@ -167,37 +167,18 @@ void set_drawing_transform(cairo_t* cr, const Placement& pl, double units_per_mm
   cairo_scale(cr, pl.scale_mm, pl.scale_mm);
 }
 
-// The edge strokes in Page::ink, in drawing units (set_drawing_transform): one stroke of all
-// of them, or with `each` one per polyline (a raster then scans only each one's extents, a
-// fraction of the time; crossings of two polylines are composited rather than united).
-template <class SetColor>
-void draw_strokes(cairo_t* cr, const Drawing& drawing, const Page& page, SetColor set_color,
-                  bool each = false) {
-  if (drawing.strokes.empty()) return;
-  set_color(cr, page.ink);
-  cairo_set_line_width(cr, drawing.stroke_width);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const Stroke& s : drawing.strokes) {
-    if (s.size() < 2) continue;
-    cairo_move_to(cr, s[0].x, s[0].y);
-    for (std::size_t i = 1; i < s.size(); ++i) cairo_line_to(cr, s[i].x, s[i].y);
-    if (each) cairo_stroke(cr);
-  }
-  cairo_stroke(cr);
-}
-
 // The 8 bits Cairo composites for a color channel in [0, 1] (through pixman's 16 bits).
 unsigned cairo_byte(double v) {
   return unsigned(std::clamp(v, 0.0, 1.0) * 65535 + 0.5) >> 8;
 }
 
-// Pixels of a raster: `bytes` per pixel (1: A8 coverage; 4: native-endian premultiplied
-// RGB24/ARGB32, opaque inks).
+// Pixels of rows [row0, row0 + height) of a raster: `bytes` per pixel (1: A8 coverage; 4:
+// native-endian premultiplied RGB24/ARGB32, opaque inks). data points at row row0.
 struct Canvas {
   unsigned char* data;
   std::ptrdiff_t stride;
   int width, height, bytes;
+  int row0 = 0;
 };
 
 // Draws `dots_of(k)` (indices into drawing.dots) ink by ink in the drawing's order, each dot
@@ -206,14 +187,16 @@ struct Canvas {
 template <class DotsOf>
 void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& groups, double scale,
                double ox, double oy, DotsOf&& dots_of) {
+  const int row_end = canvas.row0 + canvas.height;
+  unsigned char* const origin = canvas.data - std::ptrdiff_t(canvas.row0) * canvas.stride;
   const auto each_dot = [&](std::span<const std::size_t> dots, auto&& pixel) {
     for (const std::size_t i : dots) {
       const Dot& d = drawing.dots[i];
       const double x = ox + scale * d.x, y = oy + scale * d.y, r = scale * d.radius;
       if (drawing.shape == DotShape::square) {
-        raster::square_coverage(x, y, r, canvas.width, canvas.height, pixel);
+        raster::square_coverage(x, y, r, canvas.width, canvas.row0, row_end, pixel);
       } else {
-        raster::disk_coverage(x, y, r, canvas.width, canvas.height, pixel);
+        raster::disk_coverage(x, y, r, canvas.width, canvas.row0, row_end, pixel);
       }
     }
   };
@@ -223,7 +206,7 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
     if (canvas.bytes == 1) {
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
-        unsigned char& p = canvas.data[y * canvas.stride + x];
+        unsigned char& p = origin[y * canvas.stride + x];
         p = a == 255 ? 255 : raster::blend_byte(p, 255, a);
       });
     } else {
@@ -232,7 +215,7 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
           0xFF000000u | cairo_byte(ink.r) << 16 | cairo_byte(ink.g) << 8 | cairo_byte(ink.b);
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
-        auto* p = reinterpret_cast<std::uint32_t*>(canvas.data + y * canvas.stride) + x;
+        auto* p = reinterpret_cast<std::uint32_t*>(origin + y * canvas.stride) + x;
         if (a == 255) {
           *p = src;
           return;
@@ -270,78 +253,6 @@ int dot_supersample(const Drawing& drawing, double scale) {
   return std::clamp(int(std::ceil(kMinSubpixelRadius / *mid - 1e-9)), 1, kMaxSupersample);
 }
 
-// Rasterizes the dots straight into a Cairo image surface's pixels (flushed, marked dirty
-// after): `coverage_only`, an A8 surface that receives coverage; otherwise an RGB24/ARGB32
-// one receiving colors. Small dots are drawn at n x n sub-pixels (dot_supersample) a band of
-// rows at a time, each sub-pixel starting as its pixel, and each pixel becomes the mean of
-// its sub-pixels: the memory stays that of the page plus one band.
-void rasterize_dots(cairo_surface_t* surface, bool coverage_only, const Drawing& drawing,
-                    const Placement& pl, double px_per_mm, const InkGroups& groups) {
-  const Canvas page{cairo_image_surface_get_data(surface), cairo_image_surface_get_stride(surface),
-                    cairo_image_surface_get_width(surface), cairo_image_surface_get_height(surface),
-                    coverage_only ? 1 : 4};
-  const double scale = px_per_mm * pl.scale_mm;
-  const double ox = px_per_mm * pl.offset_x_mm, oy = px_per_mm * pl.offset_y_mm;
-  const int n = dot_supersample(drawing, scale);
-  if (n == 1) {
-    draw_dots(page, drawing, groups, scale, ox, oy,
-              [&](std::size_t k) { return groups.dots_of(k); });
-    cairo_surface_mark_dirty(surface);
-    return;
-  }
-  // Bands of rows; each dot is listed, per ink, in every band its extent touches.
-  constexpr int kBandRows = 64;
-  const int bands = (page.height + kBandRows - 1) / kBandRows;
-  std::vector<std::vector<std::vector<std::size_t>>> listed(
-      std::size_t(bands), std::vector<std::vector<std::size_t>>(groups.inks.size()));
-  for (std::size_t k = 0; k < groups.inks.size(); ++k) {
-    for (const std::size_t i : groups.dots_of(k)) {
-      const Dot& d = drawing.dots[i];
-      const double y = oy + scale * d.y, r = scale * d.radius;
-      // Generous by a pixel: a dot's pixels are found by the dot itself.
-      const double lo = std::floor(y - r) - 1, hi = std::ceil(y + r) + 1;
-      if (!(hi >= 0 && lo < page.height)) continue;  // also drops NaN
-      const int first = std::max(0, int(lo) / kBandRows);
-      const int last = std::min(bands - 1, int(hi) / kBandRows);
-      for (int b = first; b <= last; ++b) listed[std::size_t(b)][k].push_back(i);
-    }
-  }
-  const int sub_width = page.width * n;
-  const std::ptrdiff_t sub_stride = std::ptrdiff_t(sub_width) * page.bytes;
-  std::vector<unsigned char> band(std::size_t(sub_stride) * kBandRows * n);
-  const int area = n * n;
-  for (int b = 0; b < bands; ++b) {
-    const int y0 = b * kBandRows, rows = std::min(kBandRows, page.height - y0);
-    const Canvas sub{band.data(), sub_stride, sub_width, rows * n, page.bytes};
-    for (int y = 0; y < rows; ++y) {  // every sub-pixel starts as its pixel
-      const unsigned char* in = page.data + std::ptrdiff_t(y0 + y) * page.stride;
-      unsigned char* out = band.data() + std::ptrdiff_t(y) * n * sub_stride;
-      for (int x = 0; x < page.width; ++x)
-        for (int i = 0; i < n; ++i)
-          std::memcpy(out + (std::ptrdiff_t(x) * n + i) * page.bytes,
-                      in + std::ptrdiff_t(x) * page.bytes, std::size_t(page.bytes));
-      for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
-    }
-    draw_dots(sub, drawing, groups, scale * n, ox * n, (oy - y0) * n, [&](std::size_t k) {
-      return std::span<const std::size_t>(listed[std::size_t(b)][k]);
-    });
-    for (int y = 0; y < rows; ++y) {
-      unsigned char* out = page.data + std::ptrdiff_t(y0 + y) * page.stride;
-      const unsigned char* in = band.data() + std::ptrdiff_t(y) * n * sub_stride;
-      for (int x = 0; x < page.width; ++x) {
-        for (int c = 0; c < page.bytes; ++c) {
-          unsigned sum = 0;
-          for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i)
-              sum += in[j * sub_stride + (std::ptrdiff_t(x) * n + i) * page.bytes + c];
-          out[std::ptrdiff_t(x) * page.bytes + c] = std::uint8_t((sum + area / 2) / area);
-        }
-      }
-    }
-  }
-  cairo_surface_mark_dirty(surface);
-}
-
 void set_rgb(cairo_t* cr, const Color& c) {
   cairo_set_source_rgb(cr, c.r, c.g, c.b);
 }
@@ -357,9 +268,9 @@ struct FreeDeleter {
 };
 using PixelBuffer = std::unique_ptr<unsigned char[], FreeDeleter>;
 
-// An uninitialized buffer for a full page. Large pages are asked for in huge pages where the
-// kernel offers them: first touching 22 MB in 4 kB pages costs more than drawing 40k dots.
-PixelBuffer page_buffer(std::size_t bytes) {
+// An uninitialized pixel buffer. Large ones are asked for in huge pages where the kernel
+// offers them: first touching 22 MB in 4 kB pages costs more than drawing 40k dots.
+PixelBuffer pixel_buffer(std::size_t bytes) {
   const std::size_t size = (bytes + huge_page_bytes - 1) / huge_page_bytes * huge_page_bytes;
   PixelBuffer p(static_cast<unsigned char*>(std::aligned_alloc(huge_page_bytes, size)));
   if (!p)
@@ -368,10 +279,252 @@ PixelBuffer page_buffer(std::size_t bytes) {
   return p;
 }
 
-void write_raster(const Drawing& drawing, const Page& page, const fs::path& file) {
+// The rows of the sub-pixel bands (BandedRaster): every band starts at a multiple of it.
+constexpr int kSubpixelBandRows = 64;
+// The rows drawn above and below a band for its strokes (BandedRaster::draw_band).
+constexpr int kStrokeMarginRows = 8;
+
+// A page's raster in Cairo's pixels, made a band of rows at a time, top to bottom: the paper,
+// the dots (raster.hpp, straight into the pixels: `one_color`, A8 coverage; otherwise RGB24 or
+// ARGB32 colors), then the edges by Cairo, each band through an image surface whose device
+// offset puts it at its rows. The memory is one band (plus, for small dots, one band of
+// sub-pixels), not the page. The dots of every row are those of the page drawn whole: a dot's
+// coverage of a row does not depend on the rows drawn (raster.hpp), the sub-pixel bands sit
+// at the same rows whatever the band height, and each pixel sees the same dots in the same
+// order. The strokes may differ by a level here and there (writer_common.hpp).
+class BandedRaster {
+ public:
+  BandedRaster(const Drawing& drawing, const Page& page, const InkGroups& groups, RasterSize size,
+               cairo_format_t format, bool one_color, int band_rows)
+      : drawing_(drawing),
+        page_(page),
+        groups_(groups),
+        size_(size),
+        format_(format),
+        one_color_(one_color),
+        bytes_(one_color ? 1 : 4),
+        stride_(cairo_format_stride_for_width(format, size.width)),
+        pl_(place(drawing, page)),
+        // Pixels per mm in x and y differ slightly after rounding the raster size; use x's.
+        px_per_mm_(size.width / page.width_mm),
+        scale_(px_per_mm_ * pl_.scale_mm),
+        ox_(px_per_mm_ * pl_.offset_x_mm),
+        oy_(px_per_mm_ * pl_.offset_y_mm),
+        n_(dot_supersample(drawing, scale_)) {
+    // Whole sub-pixel bands; no taller than the page needs.
+    const int page_rows = (size.height + kSubpixelBandRows - 1) / kSubpixelBandRows;
+    if (band_rows == 0) {
+      band_rows = std::size_t(stride_) * std::size_t(size.height) <= detail::whole_raster_bytes
+                      ? size.height
+                      : detail::raster_band_rows;
+    }
+    band_rows_ = std::clamp((band_rows + kSubpixelBandRows - 1) / kSubpixelBandRows, 1, page_rows) *
+                 kSubpixelBandRows;
+    pixels_ = pixel_buffer(std::size_t(stride_) *
+                           std::size_t(std::min(size.height, band_rows_ + 2 * kStrokeMarginRows)));
+    list_dots();
+    list_strokes();
+    if (n_ > 1) {
+      sub_stride_ = std::ptrdiff_t(size.width) * n_ * bytes_;
+      subpixels_.resize(std::size_t(sub_stride_) * kSubpixelBandRows * std::size_t(n_));
+    }
+  }
+
+  // Row y's pixels in Cairo's format; y = 0, 1, ... in order (each row at most once).
+  const unsigned char* row(int y) {
+    if (y >= band_end_) draw_band(y / band_rows_);
+    return pixels_.get() + std::ptrdiff_t(y - surface_begin_) * stride_;
+  }
+
+ private:
+  // Each dot is listed, per ink, in every band of dot_band_rows() its extent touches.
+  int dot_band_rows() const { return n_ > 1 ? kSubpixelBandRows : band_rows_; }
+
+  void list_dots() {
+    const int rows = dot_band_rows();
+    const int bands = (size_.height + rows - 1) / rows;
+    dots_.assign(std::size_t(bands), std::vector<std::vector<std::size_t>>(groups_.inks.size()));
+    for (std::size_t k = 0; k < groups_.inks.size(); ++k) {
+      for (const std::size_t i : groups_.dots_of(k)) {
+        const Dot& d = drawing_.dots[i];
+        const double y = oy_ + scale_ * d.y, r = scale_ * d.radius;
+        // Generous by a pixel: a dot's pixels are found by the dot itself.
+        const double lo = std::floor(y - r) - 1, hi = std::ceil(y + r) + 1;
+        if (!(hi >= 0 && lo < size_.height)) continue;  // also drops NaN
+        const int first = std::max(0, int(std::max(lo, 0.0)) / rows);
+        const int last = std::min(bands - 1, int(std::min(hi, double(size_.height))) / rows);
+        for (int b = first; b <= last; ++b) dots_[std::size_t(b)][k].push_back(i);
+      }
+    }
+  }
+
+  // Each polyline in every band its extent (plus the stroke's half width and a margin)
+  // touches; one whose extent is not finite in every band.
+  void list_strokes() {
+    const int bands = (size_.height + band_rows_ - 1) / band_rows_;
+    strokes_.assign(std::size_t(bands), {});
+    const double reach = 0.5 * scale_ * drawing_.stroke_width + 2;
+    for (std::size_t i = 0; i < drawing_.strokes.size(); ++i) {
+      const Stroke& s = drawing_.strokes[i];
+      if (s.size() < 2) continue;
+      double lo = s[0].y, hi = s[0].y;
+      for (const Point2& p : s) {
+        lo = std::min(lo, p.y);
+        hi = std::max(hi, p.y);
+      }
+      lo = oy_ + scale_ * lo - reach;
+      hi = oy_ + scale_ * hi + reach;
+      int first = 0, last = bands - 1;
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        if (!(hi >= 0 && lo < size_.height)) continue;
+        first = std::max(0, int(std::max(lo, 0.0)) / band_rows_);
+        last = std::min(bands - 1, int(std::min(hi, double(size_.height))) / band_rows_);
+      }
+      for (int b = first; b <= last; ++b) strokes_[std::size_t(b)].push_back(i);
+    }
+  }
+
+  // Cairo's surface holds the band and up to kStrokeMarginRows more on each side: the
+  // strokes' coverage of the rows at a surface's top edge differs most often from that of the
+  // same rows inside the page, so the band's rows are kept away from the edges that the page
+  // has not. What the margins receive is thrown away.
+  void draw_band(int band) {
+    band_begin_ = band * band_rows_;
+    const int rows = std::min(band_rows_, size_.height - band_begin_);
+    band_end_ = band_begin_ + rows;
+    surface_begin_ = std::max(0, band_begin_ - kStrokeMarginRows);
+    const int surface_rows = std::min(size_.height, band_end_ + kStrokeMarginRows) - surface_begin_;
+    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+        cairo_image_surface_create_for_data(pixels_.get(), format_, size_.width, surface_rows,
+                                            stride_),
+        cairo_surface_destroy);
+    check_cairo(cairo_surface_status(surface.get()), "cannot create the raster");
+    cairo_surface_set_device_offset(surface.get(), 0, -surface_begin_);
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
+                                                          cairo_destroy);
+    // One color: coverage only, the paper is blended in when the rows are converted.
+    const bool one_color = one_color_;
+    const auto set_color = [one_color](cairo_t* c, const Color& color) {
+      if (one_color) {
+        cairo_set_source_rgba(c, 0, 0, 0, 1);
+      } else {
+        set_rgb(c, color);
+      }
+    };
+    if (one_color_ || page_.transparent_paper) {
+      std::memset(pixels_.get(), 0, std::size_t(stride_) * std::size_t(surface_rows));
+    } else {
+      set_color(cr.get(), page_.paper);
+      cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
+      cairo_paint(cr.get());
+      cairo_set_operator(cr.get(), CAIRO_OPERATOR_OVER);
+    }
+    cairo_surface_flush(surface.get());
+    draw_band_dots(band, rows);
+    cairo_surface_mark_dirty(surface.get());
+    // The edges: Cairo, on top of the dots as in the other formats.
+    const std::vector<std::size_t>& strokes = strokes_[std::size_t(band)];
+    if (!strokes.empty()) {
+      cairo_save(cr.get());
+      set_drawing_transform(cr.get(), pl_, px_per_mm_);
+      set_color(cr.get(), page_.ink);
+      cairo_set_line_width(cr.get(), drawing_.stroke_width);
+      cairo_set_line_cap(cr.get(), CAIRO_LINE_CAP_ROUND);
+      cairo_set_line_join(cr.get(), CAIRO_LINE_JOIN_ROUND);
+      // One stroke per polyline: Cairo then scans only its extents, a fraction of the time
+      // (crossings of two polylines are composited rather than united).
+      for (const std::size_t i : strokes) {
+        const Stroke& s = drawing_.strokes[i];
+        cairo_move_to(cr.get(), s[0].x, s[0].y);
+        for (std::size_t j = 1; j < s.size(); ++j) cairo_line_to(cr.get(), s[j].x, s[j].y);
+        cairo_stroke(cr.get());
+      }
+      cairo_restore(cr.get());
+    }
+    check_cairo(cairo_status(cr.get()), "cannot draw");
+    cairo_surface_flush(surface.get());
+  }
+
+  // The band's dots. Small dots (n_ > 1) are drawn at n x n sub-pixels a sub-pixel band at a
+  // time, each sub-pixel starting as its pixel, and each pixel becomes the mean of its
+  // sub-pixels.
+  void draw_band_dots(int band, int rows) {
+    const Canvas canvas{pixels_.get() + std::ptrdiff_t(band_begin_ - surface_begin_) * stride_,
+                        stride_,
+                        size_.width,
+                        rows,
+                        bytes_,
+                        band_begin_};
+    if (n_ == 1) {
+      const auto& listed = dots_[std::size_t(band)];
+      draw_dots(canvas, drawing_, groups_, scale_, ox_, oy_,
+                [&](std::size_t k) { return std::span<const std::size_t>(listed[k]); });
+      return;
+    }
+    const int n = n_, bytes = bytes_, width = size_.width;
+    const std::ptrdiff_t sub_stride = sub_stride_;
+    const int area = n * n;
+    for (int y0 = band_begin_; y0 < band_end_; y0 += kSubpixelBandRows) {
+      const int sub_rows = std::min(kSubpixelBandRows, band_end_ - y0);
+      unsigned char* const band_pixels = canvas.data + std::ptrdiff_t(y0 - band_begin_) * stride_;
+      const Canvas sub{subpixels_.data(), sub_stride, width * n, sub_rows * n, bytes};
+      for (int y = 0; y < sub_rows; ++y) {  // every sub-pixel starts as its pixel
+        const unsigned char* in = band_pixels + std::ptrdiff_t(y) * stride_;
+        unsigned char* out = subpixels_.data() + std::ptrdiff_t(y) * n * sub_stride;
+        for (int x = 0; x < width; ++x)
+          for (int i = 0; i < n; ++i)
+            std::memcpy(out + (std::ptrdiff_t(x) * n + i) * bytes, in + std::ptrdiff_t(x) * bytes,
+                        std::size_t(bytes));
+        for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
+      }
+      const auto& listed = dots_[std::size_t(y0 / kSubpixelBandRows)];
+      draw_dots(sub, drawing_, groups_, scale_ * n, ox_ * n, (oy_ - y0) * n,
+                [&](std::size_t k) { return std::span<const std::size_t>(listed[k]); });
+      for (int y = 0; y < sub_rows; ++y) {
+        unsigned char* out = band_pixels + std::ptrdiff_t(y) * stride_;
+        const unsigned char* in = subpixels_.data() + std::ptrdiff_t(y) * n * sub_stride;
+        for (int x = 0; x < width; ++x) {
+          for (int c = 0; c < bytes; ++c) {
+            unsigned sum = 0;
+            for (int j = 0; j < n; ++j)
+              for (int i = 0; i < n; ++i)
+                sum += in[j * sub_stride + (std::ptrdiff_t(x) * n + i) * bytes + c];
+            out[std::ptrdiff_t(x) * bytes + c] = std::uint8_t((sum + area / 2) / area);
+          }
+        }
+      }
+    }
+  }
+
+  const Drawing& drawing_;
+  const Page& page_;
+  const InkGroups& groups_;
+  const RasterSize size_;
+  const cairo_format_t format_;
+  const bool one_color_;
+  const int bytes_;
+  const int stride_;
+  const Placement pl_;
+  const double px_per_mm_, scale_, ox_, oy_;
+  const int n_;  // sub-pixels per pixel side (dot_supersample)
+  int band_rows_ = kSubpixelBandRows;
+  PixelBuffer pixels_;
+  std::vector<std::vector<std::vector<std::size_t>>> dots_;  // [dot band][ink] -> dots
+  std::vector<std::vector<std::size_t>> strokes_;            // [band] -> polylines
+  std::ptrdiff_t sub_stride_ = 0;
+  std::vector<unsigned char> subpixels_;
+  int band_begin_ = 0, band_end_ = 0;  // the band's rows
+  int surface_begin_ = 0;              // the row of pixels_[0]
+};
+
+}  // namespace
+
+namespace detail {
+
+void write_raster(const Drawing& drawing, const Page& page, const fs::path& file, int band_rows) {
   const RasterSize size = raster_size(page);
-  if (std::uint64_t(size.width) * std::uint64_t(size.height) > max_raster_pixels ||
-      size.width > 32767 || size.height > 32767) {
+  if (std::uint64_t(size.width) * std::uint64_t(size.height) > max_raster_pixels_for(file) ||
+      size.width > max_raster_side || size.height > max_raster_side) {
     throw RenderError("raster of " + std::to_string(size.width) + " x " +
                       std::to_string(size.height) + " pixels is too large (lower --dpi)");
   }
@@ -400,44 +553,7 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
   const cairo_format_t format = one_color     ? CAIRO_FORMAT_A8
                                 : transparent ? CAIRO_FORMAT_ARGB32
                                               : CAIRO_FORMAT_RGB24;
-  const int stride = cairo_format_stride_for_width(format, size.width);
-  const PixelBuffer data = page_buffer(std::size_t(stride) * size.height);
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-      cairo_image_surface_create_for_data(data.get(), format, size.width, size.height, stride),
-      cairo_surface_destroy);
-  check_cairo(cairo_surface_status(surface.get()), "cannot create the raster");
-  {
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
-                                                          cairo_destroy);
-    // One color: coverage only, the paper is blended in below.
-    const auto set_color = [one_color](cairo_t* c, const Color& color) {
-      if (one_color) {
-        cairo_set_source_rgba(c, 0, 0, 0, 1);
-      } else {
-        set_rgb(c, color);
-      }
-    };
-    if (one_color || transparent) {
-      std::memset(data.get(), 0, std::size_t(stride) * size.height);
-    } else {
-      set_color(cr.get(), page.paper);
-      cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
-      cairo_paint(cr.get());
-      cairo_set_operator(cr.get(), CAIRO_OPERATOR_OVER);
-    }
-    cairo_surface_flush(surface.get());
-    // Pixels per mm in x and y differ slightly after rounding the raster size; use x's.
-    const double px_per_mm = size.width / page.width_mm;
-    const Placement pl = place(drawing, page);
-    rasterize_dots(surface.get(), one_color, drawing, pl, px_per_mm, groups);
-    // The edges: Cairo, on top of the dots as in the other formats.
-    cairo_save(cr.get());
-    set_drawing_transform(cr.get(), pl, px_per_mm);
-    draw_strokes(cr.get(), drawing, page, set_color, /*each=*/true);
-    cairo_restore(cr.get());
-    check_cairo(cairo_status(cr.get()), "cannot draw");
-  }
-  cairo_surface_flush(surface.get());
+  BandedRaster raster(drawing, page, groups, size, format, one_color, band_rows);
 
   // lut[c][a]: channel c of a pixel of coverage a (one color).
   unsigned char lut[4][256];
@@ -453,9 +569,9 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
       if (transparent) lut[color_channels][a] = std::uint8_t(a);
     }
   }
-  // Row y of the output, width * channels bytes.
+  // Row y of the output, width * channels bytes; y = 0, 1, ... in order.
   const auto convert_row = [&](int y, unsigned char* out) {
-    const unsigned char* in = data.get() + std::size_t(y) * stride;
+    const unsigned char* in = raster.row(y);
     if (one_color) {
       if (channels == 1) {
         for (int x = 0; x < size.width; ++x) out[x] = lut[0][in[x]];
@@ -485,7 +601,7 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     }
   };
 
-  if (is_png) {
+  if (is_png) {  // rows straight from the bands into the encoder
     png::Header header{size.width, size.height, channels, page.dpi, {}};
     // Each metadata pair a tEXt chunk, except the two names the writer sets itself.
     for (const auto& [key, value] : drawing.metadata)
@@ -496,26 +612,30 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     return;
   }
 
+  // OpenImageIO takes the whole raster.
   std::vector<unsigned char> pixels(std::size_t(size.width) * size.height * channels);
   for (int y = 0; y < size.height; ++y)
     convert_row(y, pixels.data() + std::size_t(y) * size.width * channels);
-  surface.reset();
 
-  imageio::RasterFile raster;
-  raster.width = size.width;
-  raster.height = size.height;
-  raster.channels = channels;
-  raster.alpha_last = transparent;
-  raster.pixels = pixels.data();
-  raster.dpi = page.dpi;
+  imageio::RasterFile file_pixels;
+  file_pixels.width = size.width;
+  file_pixels.height = size.height;
+  file_pixels.channels = channels;
+  file_pixels.alpha_last = transparent;
+  file_pixels.pixels = pixels.data();
+  file_pixels.dpi = page.dpi;
   // First, so that a key can never replace one of the writer's settings.
-  raster.attributes.assign(drawing.metadata.begin(), drawing.metadata.end());
+  file_pixels.attributes.assign(drawing.metadata.begin(), drawing.metadata.end());
   // Formats other than PNG drop unknown names; TIFF, JPEG, ... keep an ImageDescription.
   if (!drawing.metadata.empty())
-    raster.attributes.emplace_back("ImageDescription", metadata_toml(drawing));
+    file_pixels.attributes.emplace_back("ImageDescription", metadata_toml(drawing));
   std::string error;
-  if (!imageio::write_image(file, raster, error)) throw RenderError(error);
+  if (!imageio::write_image(file, file_pixels, error)) throw RenderError(error);
 }
+
+}  // namespace detail
+
+namespace {
 
 // Buffered output for the SVG writer: numbers go straight into the buffer (no std::string or
 // stream per dot), and the buffer goes to the file in 1 MB writes.
@@ -868,6 +988,11 @@ OutputFormat output_format(const fs::path& path) {
                     "' (use .png, .tif, .jpg, .bmp, .webp, .tga, .svg, .pdf or .gcode)");
 }
 
+std::uint64_t max_raster_pixels_for(const fs::path& file) {
+  return lower_extension(file) == ".png" ? std::uint64_t(max_raster_side) * max_raster_side
+                                         : max_raster_pixels;
+}
+
 RasterSize raster_size(const Page& page) {
   const auto pixels = [&](double mm) {
     return int(std::clamp(std::lround(mm / kMmPerInch * page.dpi), 1l, 1l << 30));
@@ -880,7 +1005,7 @@ void write_drawing(const Drawing& drawing, const Page& page, const fs::path& fil
   validate(drawing, page);
   switch (format) {
     case OutputFormat::raster:
-      write_raster(drawing, page, file);
+      detail::write_raster(drawing, page, file, 0);
       break;
     case OutputFormat::svg:
       if (!(std::isfinite(svg.pen_width_mm) && svg.pen_width_mm > 0 && svg.pen_width_mm <= 100))

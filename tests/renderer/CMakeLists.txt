@@ -11,3 +11,7 @@ target_include_directories(renderer_pdf_test PRIVATE ${CMAKE_SOURCE_DIR}/rendere
 stipple_add_gtest(gcode_test.cpp LIBS stipple::renderer)
 # Inkscape reads the per-ink layers of the SVG (skipped without inkscape).
 stipple_add_gtest(inkscape_test.cpp LIBS stipple::renderer)
+# The raster writer's bands (renderer/src/writer_common.hpp): the same bytes as a page drawn
+# whole, bounded memory.
+stipple_add_gtest(banded_raster_test.cpp LIBS stipple::renderer OpenImageIO::OpenImageIO)
+target_include_directories(renderer_banded_raster_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)

@@ -17,8 +17,15 @@ enum class OutputFormat { raster, svg, pdf, gcode };
 /// format ..." otherwise.
 OutputFormat output_format(const std::filesystem::path& path);
 
-/// Raster outputs are refused (RenderError) above this many pixels.
+/// Raster outputs other than PNG hold the whole raster in memory, and are refused
+/// (RenderError) above this many pixels. PNG rows are drawn and compressed a band at a time,
+/// in memory that does not grow with the page's height.
 inline constexpr std::uint64_t max_raster_pixels = 400'000'000;
+/// Every raster output is refused above this many pixels a side (Cairo's limit).
+inline constexpr int max_raster_side = 32767;
+/// The most pixels `file`'s raster format is written with: max_raster_side squared for PNG,
+/// max_raster_pixels for the others.
+std::uint64_t max_raster_pixels_for(const std::filesystem::path& file);
 
 /// The raster size of `page` at its dpi, in pixels (each side at least 1).
 struct RasterSize {
@@ -38,6 +45,8 @@ RasterSize raster_size(const Page& page);
 ///    (0 where nothing is drawn) on a transparent paper (RGBA-less formats: RenderError);
 ///    each metadata pair a text attribute (PNG tEXt chunk named by the key, sRGB chunk), and
 ///    for formats other than PNG also the whole metadata as TOML in the ImageDescription;
+///    PNG is drawn and compressed in bands of rows (its memory is a band's, whatever the
+///    page's height), with the bytes of the page drawn whole;
 ///  - SVG: streamed, width/height in mm with a viewBox in mm, numbers in mm with 3 decimals
 ///    (4 for sizes), a <metadata> element of <stipple:entry key="..."> (XML-escaped values);
 ///    a locked "paper" layer unless the paper is white or transparent or the mode is strokes;
