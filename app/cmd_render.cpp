@@ -495,7 +495,7 @@ int run_render(RenderArgs& args) {
 }
 
 const CommandRegistration registration{Command{
-    "render", "Render a photo as stipple art (PNG, TIFF, JPEG, SVG, PDF by extension)", 5,
+    "render", "Render photos as stipple art (PNG, TIFF, JPEG, SVG, PDF by extension)", 5,
     [](CLI::App& sub) -> CommandRun {
       auto args = std::make_shared<RenderArgs>();
       RenderSettings& s = args->settings;
