@@ -234,7 +234,12 @@ class Sampler {
             const int j0 = int(bj) * block_side, j1 = std::min(rows_, j0 + block_side);
             for (int bi = 0; bi < block_columns_; ++bi) {
               const int i0 = bi * block_side, i1 = std::min(columns_, i0 + block_side);
-              const Box box = clipped_box(i0 * cell_, j0 * cell_, block_side * cell_);
+              // A thousandth of a cell more on each side: a sample whose coordinate rounds
+              // into the block's cells may lie a rounding error outside their box.
+              const double margin = 1e-3 * cell_;
+              const double x0 = std::max(0.0, i0 * cell_ - margin);
+              const double y0 = std::max(0.0, j0 * cell_ - margin);
+              const Box box = clipped_box(x0, y0, block_side * cell_ + 2 * margin);
               const double side = range_of(box).min / std::sqrt(2.0) * (1 - 1e-9);
               const double across = std::floor((box.x1 - box.x0) / side) + 1;
               const double down = std::floor((box.y1 - box.y0) / side) + 1;
