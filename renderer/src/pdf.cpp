@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <string_view>
 #include <vector>
 
 #include "stipple/renderer/drawing.hpp"
@@ -19,17 +21,8 @@ namespace {
 // level 6 in 0.083 s to 393 kB. (camera.png's default render: 0.41 MB here, 1.09 MB from Cairo.)
 constexpr int kDeflateLevel = 1;
 
-std::string deflated(const std::string& text) {
-  uLongf size = compressBound(uLong(text.size()));
-  std::string out(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
-                reinterpret_cast<const Bytef*>(text.data()), uLong(text.size()),
-                kDeflateLevel) != Z_OK) {
-    throw RenderError("cannot compress the PDF's content");
-  }
-  out.resize(size);
-  return out;
-}
+// Text is deflated a MiB at a time while the stream is composed.
+constexpr std::size_t kDeflateChunk = std::size_t(1) << 20;
 
 // The next code point of UTF-8 `s` at `i` (advanced past it); U+FFFD for a malformed one.
 char32_t next_code_point(std::string_view s, std::size_t& i) {
@@ -55,6 +48,57 @@ char32_t next_code_point(std::string_view s, std::size_t& i) {
 
 }  // namespace
 
+// A zlib deflate stream as compress2() makes it (level kDeflateLevel, a 32 kB window, the
+// default memory level and strategy): fed in pieces with Z_NO_FLUSH, it gives the bytes of
+// deflating the whole input at once.
+struct ContentStream::Compressor {
+  z_stream z{};
+  Compressor() {
+    if (deflateInit(&z, kDeflateLevel) != Z_OK)
+      throw RenderError("cannot start the PDF's compressor");
+  }
+  Compressor(const Compressor& other) {
+    if (deflateCopy(&z, const_cast<z_stream*>(&other.z)) != Z_OK)
+      throw RenderError("cannot copy the PDF's compressor");
+  }
+  Compressor& operator=(const Compressor&) = delete;
+  ~Compressor() { deflateEnd(&z); }
+
+  // Deflates `text`, appending to `out`; with `finish`, ends the stream.
+  void deflate(const std::string& text, bool finish, std::string& out) {
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+    z.avail_in = uInt(text.size());
+    const int flush = finish ? Z_FINISH : Z_NO_FLUSH;
+    unsigned char buffer[1 << 16];
+    for (;;) {
+      z.next_out = buffer;
+      z.avail_out = sizeof buffer;
+      const int status = ::deflate(&z, flush);
+      if (status == Z_STREAM_ERROR) throw RenderError("cannot compress the PDF's content");
+      out.append(reinterpret_cast<const char*>(buffer), sizeof buffer - z.avail_out);
+      if (finish ? status == Z_STREAM_END : z.avail_in == 0 && z.avail_out != 0) break;
+    }
+  }
+};
+
+ContentStream::ContentStream(int decimals) : decimals_(decimals) {}
+ContentStream::~ContentStream() = default;
+ContentStream::ContentStream(ContentStream&&) noexcept = default;
+ContentStream& ContentStream::operator=(ContentStream&&) noexcept = default;
+
+void ContentStream::deflate_text() {
+  if (!z_) z_ = std::make_unique<Compressor>();
+  z_->deflate(text_, false, deflated_);
+  text_.clear();
+}
+
+ContentStream::Deflated ContentStream::deflated() const {
+  Deflated d{deflated_, {}};
+  Compressor rest = z_ ? Compressor(*z_) : Compressor();  // this stream stays open
+  rest.deflate(text_, true, d.tail);
+  return d;
+}
+
 ContentStream& ContentStream::operator<<(double v) {
   char buf[64];
   if (!std::isfinite(v)) v = 0;
@@ -75,6 +119,7 @@ ContentStream& ContentStream::operator<<(double v) {
 ContentStream& ContentStream::op(std::string_view text) {
   text_ += text;
   text_ += '\n';
+  if (text_.size() >= kDeflateChunk) deflate_text();
   return *this;
 }
 
@@ -87,8 +132,8 @@ ContentStream& ContentStream::color(double r, double g, double b, bool stroke) {
 }
 
 std::string text_string(std::string_view utf8) {
-  const bool ascii = std::all_of(utf8.begin(), utf8.end(),
-                                 [](char c) { return c >= 0x20 && c < 0x7F; });
+  const bool ascii =
+      std::all_of(utf8.begin(), utf8.end(), [](char c) { return c >= 0x20 && c < 0x7F; });
   if (ascii) {
     std::string out = "(";
     for (const char c : utf8) {
@@ -117,15 +162,27 @@ std::string text_string(std::string_view utf8) {
 
 void write(const std::filesystem::path& file, double width_pt, double height_pt,
            const ContentStream& content, const Info& info) {
-  const std::string stream = deflated(content.text());
+  const ContentStream::Deflated stream = content.deflated();
+  const std::size_t stream_size = stream.head.size() + stream.tail.size();
   ContentStream box(3);
   box << 0 << 0 << width_pt << height_pt;
 
-  std::string out = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";
+  // Straight to the file, the deflated content in its two parts (never one more copy).
+  std::ofstream f(file, std::ios::binary);
+  std::size_t at = 0;  // bytes written
+  const auto put = [&](std::string_view s) {
+    f.write(s.data(), std::streamsize(s.size()));
+    at += s.size();
+  };
+  put("%PDF-1.4\n%\xE2\xE3\xCF\xD3\n");
   std::vector<std::size_t> offsets;
+  const auto begin_object = [&] {
+    offsets.push_back(at);
+    put(std::to_string(offsets.size()) + " 0 obj\n");
+  };
   const auto object = [&](const std::string& body) {
-    offsets.push_back(out.size());
-    out += std::to_string(offsets.size()) + " 0 obj\n" + body + "\nendobj\n";
+    begin_object();
+    put(body + "\nendobj\n");
   };
   object("<< /Type /Catalog /Pages 2 0 R >>");
   object("<< /Type /Pages /Kids [3 0 R] /Count 1 >>");
@@ -133,27 +190,28 @@ void write(const std::filesystem::path& file, double width_pt, double height_pt,
   media.pop_back();  // the trailing space
   object("<< /Type /Page /Parent 2 0 R /MediaBox [" + media +
          "] /Resources << >> /Contents 4 0 R >>");
-  object("<< /Length " + std::to_string(stream.size()) + " /Filter /FlateDecode >>\nstream\n" +
-         stream + "\nendstream");
-  std::string dictionary = "<< /Producer " + text_string(info.creator) + " /Creator " +
-                           text_string(info.creator);
+  begin_object();
+  put("<< /Length " + std::to_string(stream_size) + " /Filter /FlateDecode >>\nstream\n");
+  put(stream.head);
+  put(stream.tail);
+  put("\nendstream\nendobj\n");
+  std::string dictionary =
+      "<< /Producer " + text_string(info.creator) + " /Creator " + text_string(info.creator);
   if (!info.creation_date.empty())
     dictionary += " /CreationDate " + text_string(info.creation_date);
   if (!info.subject.empty()) dictionary += " /Subject " + text_string(info.subject);
   object(dictionary + " >>");
 
-  const std::size_t xref = out.size();
-  out += "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n";
+  const std::size_t xref = at;
+  std::string out = "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n";
   char line[32];
-  for (const std::size_t at : offsets) {
-    std::snprintf(line, sizeof line, "%010zu 00000 n \n", at);
+  for (const std::size_t offset : offsets) {
+    std::snprintf(line, sizeof line, "%010zu 00000 n \n", offset);
     out += line;
   }
   out += "trailer\n<< /Size " + std::to_string(offsets.size() + 1) +
          " /Root 1 0 R /Info 5 0 R >>\nstartxref\n" + std::to_string(xref) + "\n%%EOF\n";
-
-  std::ofstream f(file, std::ios::binary);
-  f.write(out.data(), std::streamsize(out.size()));
+  put(out);
   f.close();
   if (!f) throw RenderError("cannot write " + file.string());
 }

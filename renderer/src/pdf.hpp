@@ -7,16 +7,22 @@
 // Internal to stipple::renderer.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace stipple::renderer::pdf {
 
 /// Composes a content stream. Numbers are written in fixed point with `decimals` digits
-/// (trailing zeros dropped), so the same calls give the same bytes.
+/// (trailing zeros dropped), so the same calls give the same bytes. The text is deflated as it
+/// grows (a MiB at a time), so a page of millions of dots holds its compressed stream, not
+/// its text.
 class ContentStream {
  public:
-  explicit ContentStream(int decimals) : decimals_(decimals) {}
+  explicit ContentStream(int decimals);
+  ~ContentStream();
+  ContentStream(ContentStream&&) noexcept;
+  ContentStream& operator=(ContentStream&&) noexcept;
 
   /// Appends each number, then one space.
   ContentStream& operator<<(double v);
@@ -25,13 +31,28 @@ class ContentStream {
   /// Appends a color: "r g b rg" (fill) or "r g b RG" (stroke), channels in [0, 1].
   ContentStream& color(double r, double g, double b, bool stroke);
 
+  /// The text not deflated yet: for a stream under a MiB, all of it.
   const std::string& text() const { return text_; }
   int decimals() const { return decimals_; }
   void set_decimals(int decimals) { decimals_ = decimals; }
 
+  /// The whole stream deflated (zlib, level 1), in two parts written one after the other:
+  /// what was deflated while composing (`head`, never copied), and the rest (`tail`). The bytes
+  /// are those of deflating the whole text at once.
+  struct Deflated {
+    const std::string& head;
+    std::string tail;
+  };
+  Deflated deflated() const;
+
  private:
+  void deflate_text();  // text_ into deflated_, through z_
+
   std::string text_;
   int decimals_;
+  struct Compressor;
+  std::unique_ptr<Compressor> z_;  // null until the text first reaches a MiB
+  std::string deflated_;
 };
 
 struct Info {
