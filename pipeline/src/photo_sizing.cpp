@@ -7,6 +7,7 @@
 
 #include "stipple/pipeline/derived.hpp"
 #include "stipple/pipeline/page.hpp"
+#include "stipple/sizing/srgb_encoder.hpp"
 #include "stipple/sizing/stippling_sizing.hpp"
 
 namespace stipple::pipeline {
@@ -25,11 +26,13 @@ sizing::GrayImage load_photo(const std::filesystem::path& photo, const RenderSet
 
 sizing::GrayImage encoded_gray(const sizing::GrayImage& gray) {
   sizing::GrayImage encoded = gray;
-  // A pow per pixel: side by side (each value on its own, so the same for any thread count).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, encoded.values.size(), 1 << 14),
+  // A pow per distinct value (SrgbEncoder), side by side (each value on its own, so the same
+  // for any thread count).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, encoded.values.size(), 1 << 16),
                     [&](const tbb::blocked_range<std::size_t>& range) {
+                      sizing::SrgbEncoder encode;
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
-                        encoded.values[i] = float(sizing::linear_to_srgb(encoded.values[i]));
+                        encoded.values[i] = float(encode(encoded.values[i]));
                     });
   return encoded;
 }

@@ -1,5 +1,7 @@
 #include "stipple/sizing/edges.hpp"
 
+#include "stipple/sizing/srgb_encoder.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -139,10 +141,11 @@ std::vector<Polyline> detect_edges(const GrayImage& image, const EdgeOptions& o)
   }
   // Edges are a perceptual matter: find them on sRGB-encoded values, 8 bits as Canny wants.
   cv::Mat gray(image.height, image.width, CV_8U);
+  SrgbEncoder encode;
   for (int y = 0; y < image.height; ++y) {
     auto* row = gray.ptr<unsigned char>(y);
     for (int x = 0; x < image.width; ++x)
-      row[x] = static_cast<unsigned char>(std::lround(255.0 * linear_to_srgb(image.at(x, y))));
+      row[x] = static_cast<unsigned char>(std::lround(255.0 * encode(image.at(x, y))));
   }
   const double scale =
       std::min(1.0, double(o.working_size) / double(std::max(image.width, image.height)));
