@@ -168,7 +168,10 @@ TEST(BandedRaster, TiffHasThePixelsOfThePageDrawnWhole) {
   TempDir dir;
   detail::write_raster(d, page, dir / "whole.tif", 1 << 30);
   detail::write_raster(d, page, dir / "banded.tif", 64);
-  EXPECT_TRUE(read_file(dir / "banded.tif") == read_file(dir / "whole.tif"));
+  // Pixels, not bytes: the TIFF writer records the time of writing.
+  const std::vector<unsigned char> whole = samples(dir / "whole.tif");
+  EXPECT_GT(whole.size(), 100'000u);
+  EXPECT_TRUE(samples(dir / "banded.tif") == whole);
 }
 
 long peak_resident_kb() {
