@@ -39,12 +39,59 @@ void limit_slope(std::vector<float>& radii, int columns, int rows, double cell_w
     if (ni < 0 || nj < 0 || ni >= columns || nj >= rows) return;
     at(i, j) = std::min(at(i, j), at(ni, nj) + cost);
   };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < columns; ++i)
-      for (const Step& s : forward) relax(i, j, s.di, s.dj, s.cost);
-  for (int j = rows - 1; j >= 0; --j)
-    for (int i = columns - 1; i >= 0; --i)
-      for (const Step& s : forward) relax(i, j, -s.di, -s.dj, s.cost);
+  const auto relax_all = [&](int i, int j, int sign) {
+    for (const Step& s : forward) relax(i, j, sign * s.di, sign * s.dj, s.cost);
+  };
+  // Cells at least two from the sides (and, forward, two rows below the top; backward, two
+  // above the bottom) have all eight neighbours: the same minima in the same order, without
+  // the bounds checks (a poster's field has 12 million cells).
+  const float c0 = forward[0].cost, c1 = forward[1].cost, c2 = forward[2].cost,
+              c3 = forward[3].cost, c4 = forward[4].cost, c5 = forward[5].cost,
+              c6 = forward[6].cost, c7 = forward[7].cost;
+  for (int j = 0; j < rows; ++j) {
+    int i = 0;
+    if (j >= 2 && columns >= 5) {
+      for (; i < 2; ++i) relax_all(i, j, 1);
+      float* row = &radii[std::size_t(j) * columns];
+      const float* up1 = row - columns;
+      const float* up2 = up1 - columns;
+      for (; i < columns - 2; ++i) {
+        float v = row[i];
+        v = std::min(v, row[i - 1] + c0);
+        v = std::min(v, up1[i - 2] + c1);
+        v = std::min(v, up1[i - 1] + c2);
+        v = std::min(v, up1[i] + c3);
+        v = std::min(v, up1[i + 1] + c4);
+        v = std::min(v, up1[i + 2] + c5);
+        v = std::min(v, up2[i - 1] + c6);
+        v = std::min(v, up2[i + 1] + c7);
+        row[i] = v;
+      }
+    }
+    for (; i < columns; ++i) relax_all(i, j, 1);
+  }
+  for (int j = rows - 1; j >= 0; --j) {
+    int i = columns - 1;
+    if (j + 2 < rows && columns >= 5) {
+      for (; i > columns - 3; --i) relax_all(i, j, -1);
+      float* row = &radii[std::size_t(j) * columns];
+      const float* down1 = row + columns;
+      const float* down2 = down1 + columns;
+      for (; i >= 2; --i) {
+        float v = row[i];
+        v = std::min(v, row[i + 1] + c0);
+        v = std::min(v, down1[i + 2] + c1);
+        v = std::min(v, down1[i + 1] + c2);
+        v = std::min(v, down1[i] + c3);
+        v = std::min(v, down1[i - 1] + c4);
+        v = std::min(v, down1[i - 2] + c5);
+        v = std::min(v, down2[i + 1] + c6);
+        v = std::min(v, down2[i - 1] + c7);
+        row[i] = v;
+      }
+    }
+    for (; i >= 0; --i) relax_all(i, j, -1);
+  }
 }
 
 std::vector<float> local_detail(const std::vector<float>& gray, int columns, int rows) {

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "stipple/sampling/checks.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
@@ -83,6 +85,55 @@ TEST(LimitSlope, TheResultIsLipschitzAndBelowTheInput) {
   limit_slope(smooth, columns, rows, 1.0, 1.0, slope);
   EXPECT_EQ(smooth, before);
   EXPECT_THROW(limit_slope(smooth, columns, rows, 1.0, 1.0, -1.0), InvalidArgument);
+}
+
+// limit_slope skips the bounds checks inside the grid: it must give the floats of the plain
+// two passes (every cell relaxed over its eight half-neighbours in order, the bounds checked),
+// bit for bit, on every grid shape, thin ones included.
+TEST(LimitSlope, IsThePlainTwoPassChamferBitForBit) {
+  const auto plain = [](std::vector<float>& r, int columns, int rows, double w, double h,
+                        double slope) {
+    const int steps[8][2] = {{-1, 0}, {-2, -1}, {-1, -1}, {0, -1},
+                             {1, -1}, {2, -1},  {-1, -2}, {1, -2}};
+    float cost[8];
+    for (int k = 0; k < 8; ++k)
+      cost[k] = float(slope * std::hypot(steps[k][0] * w, steps[k][1] * h));
+    for (int pass = 0; pass < 2; ++pass) {
+      const int sign = pass == 0 ? 1 : -1;
+      for (int jj = 0; jj < rows; ++jj) {
+        for (int ii = 0; ii < columns; ++ii) {
+          const int i = pass == 0 ? ii : columns - 1 - ii, j = pass == 0 ? jj : rows - 1 - jj;
+          for (int k = 0; k < 8; ++k) {
+            const int ni = i + sign * steps[k][0], nj = j + sign * steps[k][1];
+            if (ni < 0 || nj < 0 || ni >= columns || nj >= rows) continue;
+            float& v = r[std::size_t(j) * columns + i];
+            v = std::min(v, r[std::size_t(nj) * columns + ni] + cost[k]);
+          }
+        }
+      }
+    }
+  };
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> radius(0.5f, 30.0f);
+  for (const auto& [columns, rows] : {std::pair{1, 1},
+                                      {1, 9},
+                                      {9, 1},
+                                      {2, 7},
+                                      {4, 4},
+                                      {5, 3},
+                                      {5, 5},
+                                      {6, 2},
+                                      {37, 23},
+                                      {120, 90}}) {
+    for (const double slope : {0.5, 0.05, 3.0}) {
+      std::vector<float> radii(std::size_t(columns) * rows);
+      for (float& r : radii) r = radius(random);
+      std::vector<float> fast = radii, reference = radii;
+      limit_slope(fast, columns, rows, 1.3, 0.7, slope);
+      plain(reference, columns, rows, 1.3, 0.7, slope);
+      EXPECT_EQ(fast, reference) << columns << " x " << rows << ", slope " << slope;
+    }
+  }
 }
 
 // A white disc on black: the limited field keeps dots up to the disc, and sampling and sifting
