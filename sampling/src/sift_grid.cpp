@@ -511,8 +511,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   // Keeps the cells of the neighbours nb just gathered for the sample of entry e (in `slot`),
   // so that visiting it later needs no scan while no replacement comes near it.
   void remember_neighbours(std::size_t slot, const Neighbours& nb, PrivateCorners& e) {
-    DCHECK_EQ(&e, &cache_.entry(slot));
-    cache_.remember(slot, nb.cell.data(), nb.count);
+    cache_.remember(slot, nb.cell.data(), nb.count, e);
   }
 
   // The neighbours of w from the cells remember_neighbours kept (and update_private kept up to

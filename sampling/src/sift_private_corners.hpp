@@ -73,9 +73,10 @@ class PrivateCornerCache {
     return &cells_[slot * kMaxListed];
   }
   // Keeps `count` neighbour cells for the entry in `slot`, or marks it kNotListed (overflow:
-  // the caller gathers them from the grid instead).
-  void remember(std::size_t slot, const std::uint32_t* cells, std::size_t count) {
-    Entry& e = entry(slot);
+  // the caller gathers them from the grid instead). `e` is that entry, or a copy of it that the
+  // caller stores back into it.
+  void remember(std::size_t slot, const std::uint32_t* cells, std::size_t count, Entry& e) {
+    DCHECK_LT(slot, entries_.size());
     if (count > kMaxListed) {
       e.listed = kNotListed;
       return;
