@@ -128,16 +128,27 @@ class Sifter {
 
   // A hidden vertex (empty power cell) covers nothing that others do not cover more strongly;
   // dropping it keeps the sample maximal and conflict-free, and keeps every void local.
+  // hidden_vertices_begin() scans the vertex container from its start, so taking the first
+  // hidden vertex again after each removal was quadratic (77% of sifting var-100 of
+  // bench_sift digest). A hidden vertex is in no face: removing it changes neither the
+  // triangulation nor which others are hidden, so one scan collects them in the order the
+  // loop took them; the outer loop only repeats should a removal hide more.
   void drop_hidden() {
     while (rt_.number_of_hidden_vertices() > 0) {
-      Vh v = rt_.hidden_vertices_begin();
-      const std::uint32_t i = v->info().index;
-      rt_.remove(v);
-      if (i != kNoIndex) {
-        alive_[i] = 0;
-        handles_[i] = Vh();
+      hidden_.clear();
+      for (auto it = rt_.hidden_vertices_begin(); it != rt_.hidden_vertices_end(); ++it) {
+        hidden_.push_back(it);
       }
-      ++hidden_dropped_;
+      DCHECK_EQ(hidden_.size(), rt_.number_of_hidden_vertices());
+      for (Vh v : hidden_) {
+        const std::uint32_t i = v->info().index;
+        rt_.remove(v);
+        if (i != kNoIndex) {
+          alive_[i] = 0;
+          handles_[i] = Vh();
+        }
+        ++hidden_dropped_;
+      }
     }
   }
 
@@ -550,6 +561,7 @@ class Sifter {
   std::vector<Sample> samples_;
   std::vector<std::uint8_t> alive_;
   std::vector<Vh> handles_;
+  std::vector<Vh> hidden_;  // drop_hidden's scratch
   Rt rt_;
   std::size_t hidden_dropped_ = 0;
 
