@@ -181,6 +181,20 @@ struct Canvas {
   int row0 = 0;
 };
 
+// Composites the opaque pixel `src` OVER *p with coverage a in [0, 255], channel by channel.
+inline void over(std::uint32_t* p, std::uint32_t src, unsigned a) {
+  if (a == 255) {
+    *p = src;
+    return;
+  }
+  const std::uint32_t dst = *p;
+  std::uint32_t out = 0;
+  for (int shift = 0; shift < 32; shift += 8)
+    out |= std::uint32_t(raster::blend_byte((dst >> shift) & 0xFF, (src >> shift) & 0xFF, a))
+           << shift;
+  *p = out;
+}
+
 // Draws `dots_of(k)` (indices into drawing.dots) ink by ink in the drawing's order, each dot
 // composited OVER what is there with its exact-area coverage (raster.hpp), a dot's center and
 // radius mapped by x' = ox + scale x (the same for y).
@@ -218,26 +232,17 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
       before.assign(canvas.data, canvas.data + canvas.stride * canvas.height);
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
-        auto* p = reinterpret_cast<std::uint32_t*>(canvas.data + y * canvas.stride) + x;
-        std::uint32_t under;
-        std::memcpy(&under, before.data() + y * canvas.stride + std::ptrdiff_t(x) * 4, 4);
+        auto* p = reinterpret_cast<std::uint32_t*>(origin + y * canvas.stride) + x;
+        std::uint32_t under;  // `before` holds the canvas's rows, from row0
+        std::memcpy(&under,
+                    before.data() + (y - canvas.row0) * canvas.stride + std::ptrdiff_t(x) * 4, 4);
         const unsigned alpha = under >> 24;
         std::uint32_t src = 0xFF000000u;
         for (int channel = 0; channel < 3; ++channel) {
           const unsigned b = (under >> (8 * channel)) & 0xFF;
           src |= std::uint32_t((ink_byte[channel] * (255 - alpha + b) + 127) / 255) << (8 * channel);
         }
-        if (a == 255) {
-          *p = src;
-          return;
-        }
-        const std::uint32_t dst = *p;
-        std::uint32_t out = 0;
-        for (int shift = 0; shift < 32; shift += 8) {
-          out |= std::uint32_t(raster::blend_byte((dst >> shift) & 0xFF, (src >> shift) & 0xFF, a))
-                 << shift;
-        }
-        *p = out;
+        over(p, src, a);
       });
     } else {
       const Color& ink = groups.inks[k].color;
@@ -246,17 +251,7 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
       each_dot(dots, [&](int x, int y, double c) {
         const unsigned a = raster::coverage_byte(c);
         auto* p = reinterpret_cast<std::uint32_t*>(origin + y * canvas.stride) + x;
-        if (a == 255) {
-          *p = src;
-          return;
-        }
-        const std::uint32_t dst = *p;
-        std::uint32_t out = 0;
-        for (int shift = 0; shift < 32; shift += 8) {
-          out |= std::uint32_t(raster::blend_byte((dst >> shift) & 0xFF, (src >> shift) & 0xFF, a))
-                 << shift;
-        }
-        *p = out;
+        over(p, src, a);
       });
     }
   }

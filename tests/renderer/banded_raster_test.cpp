@@ -71,6 +71,7 @@ struct Variant {
   DotShape shape;
   bool transparent;
   Color paper;
+  bool overprint = false;
 };
 
 constexpr Variant kVariants[] = {
@@ -80,6 +81,9 @@ constexpr Variant kVariants[] = {
     {"colour, small dots", 0.12, 2, DotShape::circle, false, {1, 1, 1}},
     {"transparent, squares", 0.4, 2, DotShape::square, true, {1, 1, 1}},
     {"one ink on transparent paper", 0.2, 1, DotShape::circle, true, {1, 1, 1}},
+    {"overprinted, large dots", 1.0, 3, DotShape::circle, false, {1, 1, 0.9}, true},
+    {"overprinted, small dots on transparent paper", 0.12, 3, DotShape::circle, true, {1, 1, 1},
+     true},
 };
 
 Page tall_page(const Variant& v) {
@@ -110,6 +114,7 @@ TEST(BandedRaster, DotsHaveTheBytesOfThePageDrawnWhole) {
     SCOPED_TRACE(v.name);
     Drawing d = tall_drawing(v.radius, v.inks);
     d.shape = v.shape;
+    d.overprint = v.overprint;
     d.strokes.clear();
     const Page page = tall_page(v);
     ASSERT_EQ(raster_size(page).height, 3150);
