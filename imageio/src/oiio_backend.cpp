@@ -108,6 +108,9 @@ class OiioBackend final : public Backend {
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("Software", "stipple");
     spec.attribute("Compression", "zip");
+    // TIFF writers stamp the time of writing unless given one: a fixed one keeps the same
+    // render byte-identical from one run to the next.
+    spec.attribute("DateTime", "1970:01:01 00:00:00");
     if (!out->open(path.string(), spec) ||
         !out->write_image(OIIO::TypeDesc::UINT8, raster.pixels) || !out->close()) {
       error = first_line(out->geterror());

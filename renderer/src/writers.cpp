@@ -240,7 +240,8 @@ void draw_dots(const Canvas& canvas, const Drawing& drawing, const InkGroups& gr
         std::uint32_t src = 0xFF000000u;
         for (int channel = 0; channel < 3; ++channel) {
           const unsigned b = (under >> (8 * channel)) & 0xFF;
-          src |= std::uint32_t((ink_byte[channel] * (255 - alpha + b) + 127) / 255) << (8 * channel);
+          src |= std::uint32_t((ink_byte[channel] * (255 - alpha + b) + 127) / 255)
+                 << (8 * channel);
         }
         over(p, src, a);
       });
@@ -564,8 +565,10 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     used.push_back(page.ink);
   }
   const bool transparent = page.transparent_paper;
-  const bool gray =
-      std::all_of(used.begin(), used.end(), is_gray) && (transparent || is_gray(page.paper));
+  // WebP holds only RGB and RGBA: a gray page goes to it as RGB.
+  const bool gray = lower_extension(file) != ".webp" &&
+                    std::all_of(used.begin(), used.end(), is_gray) &&
+                    (transparent || is_gray(page.paper));
   const int color_channels = gray ? 1 : 3;
   const int channels = color_channels + (transparent ? 1 : 0);
   // One color on the page: rasterize coverage only (A8, a quarter of the memory traffic) and

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.hpp"
@@ -294,6 +296,45 @@ TEST(Writers, RepeatedWritesAreByteIdentical) {
   }
 }
 
+// A TIFF writer stamps the time of writing unless told one: two renders a second apart must
+// still be the same bytes.
+TEST(Writers, TiffWrittenASecondApartIsByteIdentical) {
+  Fixture f;
+  TempDir dir;
+  write_drawing(f.drawing, f.page, dir / "a.tif", OutputFormat::raster);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  write_drawing(f.drawing, f.page, dir / "b.tif", OutputFormat::raster);
+  EXPECT_EQ(read_file(dir / "a.tif"), read_file(dir / "b.tif"));
+}
+
+// WebP holds only RGB(A): a gray page goes to it as RGB, with the PNG's pixels.
+TEST(Writers, GrayPageToWebpIsRgbWithThePngsPixels) {
+  Fixture f;
+  TempDir dir;
+  write_drawing(f.drawing, f.page, dir / "a.webp", OutputFormat::raster);
+  write_drawing(f.drawing, f.page, dir / "a.png", OutputFormat::raster);
+  auto in = OIIO::ImageInput::open((dir / "a.webp").string());
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec spec = in->spec();
+  EXPECT_EQ(spec.nchannels, 3);
+  std::vector<unsigned char> webp(std::size_t(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, webp.data()));
+  auto png_in = OIIO::ImageInput::open((dir / "a.png").string());
+  ASSERT_TRUE(png_in);
+  ASSERT_EQ(png_in->spec().nchannels, 1);
+  ASSERT_EQ(png_in->spec().width, spec.width);
+  std::vector<unsigned char> png(std::size_t(spec.width) * spec.height);
+  ASSERT_TRUE(png_in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, png.data()));
+  // WebP is written lossy by default: compare the mean darkness, and that dots are there.
+  double sum_webp = 0, sum_png = 0;
+  for (std::size_t i = 0; i < png.size(); ++i) {
+    sum_webp += 255 - webp[3 * i + 1];
+    sum_png += 255 - png[i];
+  }
+  EXPECT_GT(sum_png, 0);
+  EXPECT_NEAR(sum_webp / sum_png, 1.0, 0.05);
+}
+
 // Round dots go to the PDF as zero-length round-capped strokes, those of one radius in one path,
 // the others one by one: pdftoppm (what a user prints with) must show the same ink as the PNG,
 // every dot counted once, the strokes' discs where the dots are.
@@ -306,9 +347,9 @@ TEST(Writers, PdfDotsShowTheSameInkAsThePng) {
   TempDir dir;
   write_drawing(f.drawing, f.page, dir / "a.png", OutputFormat::raster);
   write_drawing(f.drawing, f.page, dir / "a.pdf", OutputFormat::pdf);
-  const auto dots = test::run_command("/usr/bin/python3 '" STIPPLE_SOURCE_DIR
-                                      "/tests/render/pdf_dots.py' '" + (dir / "a.pdf").string() +
-                                      "'");
+  const auto dots =
+      test::run_command("/usr/bin/python3 '" STIPPLE_SOURCE_DIR "/tests/render/pdf_dots.py' '" +
+                        (dir / "a.pdf").string() + "'");
   ASSERT_EQ(dots.exit_code, 0) << dots.output;
   EXPECT_EQ(std::stoul(dots.output), f.drawing.dots.size());
   if (!fs::exists("/usr/bin/pdftoppm")) GTEST_SKIP() << "no pdftoppm";
@@ -379,9 +420,10 @@ TEST(Writers, RasterDrawsInksInOrderThenEdges) {
   Drawing d;
   d.width = d.height = 100;
   d.inks = {{"red", {1, 0, 0}}, {"blue", {0, 0, 1}}};
-  d.dots = {{30, 30, 10, 1}, {30, 30, 10, 0},  // same place: blue (ink 1) must be on top
-            {0, 70, 10, 0}};                   // half off the left edge
-  d.strokes = {{{22, 30}, {38, 30}}};          // the edge, inside the blue dot
+  d.dots = {{30, 30, 10, 1},
+            {30, 30, 10, 0},           // same place: blue (ink 1) must be on top
+            {0, 70, 10, 0}};           // half off the left edge
+  d.strokes = {{{22, 30}, {38, 30}}};  // the edge, inside the blue dot
   d.stroke_width = 2;
   Page page{.width_mm = 100, .height_mm = 100, .dpi = 100, .ink = {0, 1, 0}};
   TempDir dir;
@@ -413,8 +455,10 @@ TEST(Writers, OverprintedInksMultiplyWhereTheyOverlap) {
   d.width = d.height = 100;
   d.overprint = true;
   d.inks = {{"cyan", {0, 1, 1}}, {"magenta", {1, 0, 1}}, {"yellow", {1, 1, 0}}};
-  d.dots = {{30, 30, 12, 0}, {40, 30, 12, 1},   // cyan and magenta, overlapping
-            {70, 70, 12, 2}, {76, 70, 12, 2}};  // two yellow dots, overlapping
+  d.dots = {{30, 30, 12, 0},
+            {40, 30, 12, 1},  // cyan and magenta, overlapping
+            {70, 70, 12, 2},
+            {76, 70, 12, 2}};  // two yellow dots, overlapping
   Page page{.width_mm = 100, .height_mm = 100, .dpi = 100};
   TempDir dir;
   write_drawing(d, page, dir / "o.png", OutputFormat::raster);
@@ -429,9 +473,9 @@ TEST(Writers, OverprintedInksMultiplyWhereTheyOverlap) {
   for (const bool pdf : {false, true}) {
     if (pdf) {
       if (!fs::exists("/usr/bin/pdftoppm")) GTEST_SKIP() << "no pdftoppm";
-      const auto r = test::run_command("/usr/bin/pdftoppm -r 100 -png -singlefile '" +
-                                       (dir / "o.pdf").string() + "' '" +
-                                       (dir / "p").string() + "'");
+      const auto r =
+          test::run_command("/usr/bin/pdftoppm -r 100 -png -singlefile '" +
+                            (dir / "o.pdf").string() + "' '" + (dir / "p").string() + "'");
       ASSERT_EQ(r.exit_code, 0) << r.output;
     }
     const Raster r = read_raster(dir / (pdf ? "p.png" : "o.png"));
