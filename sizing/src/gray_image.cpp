@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <span>
 #include <system_error>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "stipple/imageio/image_io.hpp"
 #include "stipple/imageio/orientation.hpp"
@@ -58,6 +62,15 @@ std::unique_ptr<imageio::ImageReader> open_checked(const fs::path& path,
 // Whether the file's pixels are colour (3 channels before any extra ones) or gray.
 int color_channels_of(const imageio::ImageHeader& spec) {
   return (spec.channels >= 3 && spec.alpha != 1 && spec.alpha != 2) ? 3 : 1;
+}
+
+// Calls f(y) for y0 <= y < y1, rows side by side on the threads there are; f must write only
+// its own row's pixels, so the result does not depend on the thread count.
+template <class F>
+void for_each_row(int y0, int y1, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<int>(y0, y1, 8), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) f(y);
+  });
 }
 
 // Feeds every row to convert(buf, y0, y1), buf holding rows y0 <= y < y1 as the reader gives
@@ -145,8 +158,9 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
     }
     return srgb_to_linear(std::clamp(luma, 0.0, 1.0));
   };
+  // Each pixel on its own: the rows of a strip are converted side by side.
   auto convert_rows = [&](const std::vector<float>& buf, int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
+    for_each_row(y0, y1, [&](int y) {
       const float* row = buf.data() + std::size_t(y - y0) * w * nc;
       for (int x = 0; x < w; ++x) {
         const float* p = row + std::size_t(x) * nc;
@@ -167,7 +181,7 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
         }
         gray[std::size_t(y) * w + x] = float(y_lin);
       }
-    }
+    });
   };
   read_all_rows(*in, path, convert_rows);
   const int orientation = spec.orientation;
@@ -175,12 +189,14 @@ GrayImage load_gray_image(const fs::path& path, const ToneOptions& tone,
 
   const double span = tone.white_point - tone.black_point;
   const double inv_gamma = 1.0 / tone.gamma;
-  for (float& v : gray) {
-    double g = std::clamp((v - tone.black_point) / span, 0.0, 1.0);
-    if (tone.gamma != 1.0) g = std::pow(g, inv_gamma);
-    if (tone.invert) g = 1.0 - g;
-    v = float(g);
-  }
+  for_each_row(0, h, [&](int y) {
+    for (float& v : std::span(gray).subspan(std::size_t(y) * w, w)) {
+      double g = std::clamp((v - tone.black_point) / span, 0.0, 1.0);
+      if (tone.gamma != 1.0) g = std::pow(g, inv_gamma);
+      if (tone.invert) g = 1.0 - g;
+      v = float(g);
+    }
+  });
 
   GrayImage image;
   image.width = w;
@@ -207,7 +223,7 @@ RgbImage load_rgb_image(const fs::path& path, const std::array<double, 3>& paper
   // As load_gray_image's encoded luma: linear files are encoded first, then alpha is
   // composited over the paper in encoded values (the mixing model of the separation).
   auto convert_rows = [&](const std::vector<float>& buf, int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
+    for_each_row(y0, y1, [&](int y) {
       const float* row = buf.data() + std::size_t(y - y0) * w * nc;
       float* out = rgb.data() + std::size_t(y) * w * 3;
       for (int x = 0; x < w; ++x) {
@@ -222,7 +238,7 @@ RgbImage load_rgb_image(const fs::path& path, const std::array<double, 3>& paper
           out[std::size_t(x) * 3 + c] = float(std::clamp(v, 0.0, 1.0));
         }
       }
-    }
+    });
   };
   read_all_rows(*in, path, convert_rows);
   const int orientation = spec.orientation;
