@@ -161,9 +161,8 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
     result.times.field = clock.lap();
     if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
     for (std::size_t k = 0; k < fields.size(); ++k) {
-      std::vector<Sample> samples =
-          sample_and_sift(fields[k], ink_seed(style.sampling.seed, k), style.sampling.sift,
-                          progress, result, clock);
+      std::vector<Sample> samples = sample_and_sift(fields[k], ink_seed(style.sampling.seed, k),
+                                                    style.sampling.sift, progress, result, clock);
       result.sample_inks.insert(result.sample_inks.end(), samples.size(), std::uint16_t(k));
       result.samples.insert(result.samples.end(), samples.begin(), samples.end());
       ink_end.push_back(result.samples.size());
@@ -175,8 +174,8 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
     result.times.field = clock.lap();
     const double estimate = estimate_sample_count(field);
     if (estimate > s.max_points) throw TooManyDots(estimate, s.max_points);
-    result.samples = sample_and_sift(field, style.sampling.seed, style.sampling.sift, progress,
-                                     result, clock);
+    result.samples =
+        sample_and_sift(field, style.sampling.seed, style.sampling.sift, progress, result, clock);
   }
 
   renderer::Drawing& drawing = result.drawing;
@@ -197,11 +196,16 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
     drawing.overprint = style.colors.mixing == styles::Mixing::overprint;
     for (const styles::Ink& ink : style.colors.inks)
       drawing.inks.push_back({ink.name, to_color(ink.color)});
+    // The strokes' coverage, once for all inks.
+    const std::vector<float> strokes =
+        drawing.strokes.empty() ? std::vector<float>{}
+                                : sizing::stroke_coverage(drawing.strokes, drawing.stroke_width,
+                                                          gray.width, gray.height);
     std::size_t begin = 0;
     for (std::size_t k = 0; k < coverage.size(); ++k) {
       // Each ink prints its own coverage, less what the strokes already print.
       sizing::DarknessMap darkness{gray.width, gray.height, std::move(coverage[k])};
-      sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
+      if (!strokes.empty()) sizing::give_way_to_strokes(darkness, strokes);
       add_ink_dots(drawing, std::span(result.samples).subspan(begin, ink_end[k] - begin), darkness,
                    k);
       begin = ink_end[k];

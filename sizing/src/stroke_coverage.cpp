@@ -54,10 +54,16 @@ std::vector<float> stroke_coverage(const std::vector<Polyline>& strokes, double 
 void give_way_to_strokes(DarknessMap& darkness, const std::vector<Polyline>& strokes,
                          double width) {
   if (strokes.empty()) return;
-  const std::vector<float> s = stroke_coverage(strokes, width, darkness.width, darkness.height);
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  give_way_to_strokes(darkness, stroke_coverage(strokes, width, darkness.width, darkness.height));
+}
+
+void give_way_to_strokes(DarknessMap& darkness, std::span<const float> coverage) {
+  if (coverage.size() != darkness.values.size())
+    throw InvalidArgument("strokes: coverage and darkness maps of different sizes");
+  for (std::size_t i = 0; i < coverage.size(); ++i) {
+    const float s = coverage[i];
     float& d = darkness.values[i];
-    d = s[i] >= 1.0f ? 0.0f : std::max(0.0f, (d - s[i]) / (1.0f - s[i]));
+    d = s >= 1.0f ? 0.0f : std::max(0.0f, (d - s) / (1.0f - s));
   }
 }
 

@@ -231,6 +231,11 @@ TEST(StrokeCoverage, AStrokeCoversItsWidthAndDotsGiveWay) {
   give_way_to_strokes(darkness, strokes, 2.0);
   EXPECT_EQ(darkness.at(20, 10), 0.0f);  // the stroke prints more than the photo has here
   EXPECT_EQ(darkness.at(20, 2), 0.5f);
+  // The coverage computed once gives every map the same (the colour path's several inks).
+  DarknessMap again = flat_darkness(40, 20, 0.5f);
+  give_way_to_strokes(again, coverage);
+  EXPECT_EQ(again.values, darkness.values);
+  EXPECT_THROW(give_way_to_strokes(again, std::span(coverage).first(10)), InvalidArgument);
 }
 
 // Sub-pixel, smoothed strokes: the edge of a disc of radius 100 px is traced within 0.5 px of

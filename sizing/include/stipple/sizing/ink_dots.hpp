@@ -65,4 +65,9 @@ std::vector<float> stroke_coverage(const std::vector<Polyline>& strokes, double 
 /// together, 1 - (1 - s)(1 - d'), print d (and no more than the stroke where it is darker).
 void give_way_to_strokes(DarknessMap& darkness, const std::vector<Polyline>& strokes, double width);
 
+/// The same with the strokes' coverage already computed (stroke_coverage over the map's
+/// pixels), for several maps under the same strokes. Throws InvalidArgument for a coverage of
+/// another size than the map.
+void give_way_to_strokes(DarknessMap& darkness, std::span<const float> coverage);
+
 }  // namespace stipple::sizing
