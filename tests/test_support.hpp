@@ -67,6 +67,34 @@ inline void write_file(const std::filesystem::path& path, const std::string& con
   out << content;
 }
 
+/// `path` in single quotes for a shell command line.
+inline std::string shell_quote(const std::filesystem::path& path) {
+  return "'" + path.string() + "'";
+}
+
+/// Headless Chromium's screenshot of `svg` shown 1:1 on a page of `css_px` x `css_px` CSS
+/// pixels at `scale` device pixels per CSS pixel, into `png`; working files go to `dir`.
+/// Returns Chromium's output (for a failure message); the caller checks that `png` exists.
+inline std::string chromium_screenshot(const std::filesystem::path& svg, int css_px, int scale,
+                                       const std::filesystem::path& png,
+                                       const std::filesystem::path& dir) {
+  const std::string size = std::to_string(css_px);
+  std::string page = "<html><body style='margin:0'><img src='file://";
+  page += std::filesystem::absolute(svg).string();
+  page += "' style='width:" + size + "px;height:" + size + "px;display:block'></body></html>";
+  write_file(dir / "page.html", page);
+  std::string command =
+      "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
+      "--no-first-run --disable-background-networking --disable-component-update "
+      "--disable-sync --hide-scrollbars --force-device-scale-factor=";
+  command += std::to_string(scale);
+  command += " --user-data-dir=" + shell_quote(dir / "chrome");
+  command += " --window-size=" + size + "," + size;
+  command += " --screenshot=" + shell_quote(png);
+  command += " " + shell_quote("file://" + (dir / "page.html").string());
+  return run_command(command).output;
+}
+
 /// A licensed photo bundled with the project (gallery/photos, copied from shared/images with
 /// its LICENSES.md), so the tests need nothing outside the repository.
 inline std::filesystem::path shared_image(const std::string& name) {

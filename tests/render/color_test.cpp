@@ -123,8 +123,8 @@ TEST_F(Color, FlatInGamutPatchesKeepTheirColour) {
   const auto r = run_stipple("render " + q(dir / "p.png") + " --style cmyk --no-edges -o " +
                              q(dir / "p-out.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto t = run_stipple("tone " + q(dir / "p.png") + " " + q(dir / "p-out.png") +
-                             " --color --json");
+  const auto t =
+      run_stipple("tone " + q(dir / "p.png") + " " + q(dir / "p-out.png") + " --color --json");
   ASSERT_EQ(t.exit_code, 0) << t.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(t.output, m, std::regex("\"mean_delta_e\": ([0-9.eE+-]+)")))
@@ -139,9 +139,9 @@ TEST_F(Color, FlatInGamutPatchesKeepTheirColour) {
 // PNG's colours, mean DE2000 against the PNG (stipple tone --color) small.
 TEST_F(Color, OverprintedPdfAndSvgShowThePngsColours) {
   const fs::path photo = fs::path(STIPPLE_SOURCE_DIR) / "gallery/photos/coffee.png";
-  const auto r = run_stipple("render " + q(photo) + " --style cmyk -q --size 80x80mm --dpi 150 -o " +
-                             q(dir / "a.png") + " -o " + q(dir / "a.pdf") + " -o " +
-                             q(dir / "a.svg"));
+  const auto r =
+      run_stipple("render " + q(photo) + " --style cmyk -q --size 80x80mm --dpi 150 -o " +
+                  q(dir / "a.png") + " -o " + q(dir / "a.pdf") + " -o " + q(dir / "a.svg"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(count(read_file(dir / "a.svg"), "mix-blend-mode:multiply"), 4u);
   const auto delta_e = [&](const fs::path& other) {
@@ -162,16 +162,9 @@ TEST_F(Color, OverprintedPdfAndSvgShowThePngsColours) {
     // 80 mm = 302 CSS px; a page of that size shows the SVG at 1:1, at two device pixels per
     // CSS pixel (at one, Chromium's anti-aliasing of dots of a pixel or two prints them
     // lighter: DE2000 4.9 there, 1.6 here; without the blend, 15).
-    write_file(dir / "page.html",
-               "<html><body style='margin:0'><img src='a.svg' style='width:302px;"
-               "height:302px;display:block'></body></html>");
-    const auto c = run_command(
-        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
-        "--no-first-run --disable-background-networking --disable-component-update "
-        "--disable-sync --hide-scrollbars --force-device-scale-factor=2 --user-data-dir=" +
-        q(dir / "chrome") + " --window-size=302,302 --screenshot=" + q(dir / "svg.png") + " " +
-        q("file://" + (dir / "page.html").string()));
-    ASSERT_TRUE(fs::exists(dir / "svg.png")) << c.output;
+    const std::string c =
+        test::chromium_screenshot(dir / "a.svg", 302, 2, dir / "svg.png", dir.path());
+    ASSERT_TRUE(fs::exists(dir / "svg.png")) << c;
     EXPECT_LT(delta_e(dir / "svg.png"), 3.0);
   }
 }

@@ -135,16 +135,9 @@ TEST_F(Render, SvgPdfAndPngAgreeAndCountTheSameDots) {
   }
   if (have("/usr/bin/chromium")) {
     // 100 mm = 378 CSS px; a page of that size shows the SVG at 1:1.
-    write_file(dir / "page.html",
-               "<html><body style='margin:0'><img src='a.svg' style='width:378px;"
-               "height:378px;display:block'></body></html>");
-    const auto c = run_command(
-        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic "
-        "--no-first-run --disable-background-networking --disable-component-update "
-        "--disable-sync --hide-scrollbars --user-data-dir=" +
-        q(dir / "chrome") + " --window-size=378,378 --screenshot=" + q(dir / "svg.png") + " " +
-        q("file://" + (dir / "page.html").string()));
-    ASSERT_TRUE(fs::exists(dir / "svg.png")) << c.output;
+    const std::string c =
+        test::chromium_screenshot(dir / "a.svg", 378, 1, dir / "svg.png", dir.path());
+    ASSERT_TRUE(fs::exists(dir / "svg.png")) << c;
     EXPECT_LT(mean_abs_difference(png_dark, darkness(dir / "svg.png", 100, 100, 1.0)), 0.04);
   }
 }
