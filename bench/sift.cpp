@@ -1,7 +1,9 @@
 // Figures of sifting (paper section 5): interior density before and after, the reduction on
 // the paper's stippling field of camera.png, speed against MPS generation, linearity from
 // 100k to 4M points, peak bytes per point, and the pair-order / placement table with spectra.
-// Usage: bench_sift [density|camera|speed|table]... [--quick]   (no section: all of them)
+// Usage: bench_sift [density|camera|speed|table|threads]... [--quick]   (no section: all but
+//        threads; threads: the block path's sift of a ~500k-dot photo field at 1 and 2 threads,
+//        wall time, and whether 1, 2 and 8 threads give the same bytes: exit status 1 if not)
 //        bench_sift digest DIR [FILTER]: hashes of the outputs of many configurations (all three
 //        paths, every order and placement; FILTER: part of "name/oORDERpPLACEMENT"), inputs
 //        cached in DIR so that a change of the sampler does not change them: run before and
@@ -15,9 +17,11 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include "memory_counter.hpp"
@@ -43,6 +47,14 @@ double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// CPU time of the whole process (every thread), user and system.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // N r^2 / area over the interior, `margin` away from the border (the border has its own
@@ -330,6 +342,96 @@ void table(bool quick) {
       " 36 sector means around the peak; spike: max / mean on that ring)\n\n");
 }
 
+// --- threads: the block path on one core and on two -----------------------------------------
+
+#if STIPPLE_BENCH_HAS_SIZING
+// camera.png scaled up `factor` times (bilinear): a photo's tones on a field of many dots.
+sizing::GrayImage scaled_up(const sizing::GrayImage& image, double factor) {
+  sizing::GrayImage out;
+  out.width = int(std::lround(image.width * factor));
+  out.height = int(std::lround(image.height * factor));
+  out.values.resize(std::size_t(out.width) * std::size_t(out.height));
+  for (int y = 0; y < out.height; ++y) {
+    const double fy = std::clamp((y + 0.5) / factor - 0.5, 0.0, image.height - 1.0);
+    const int y0 = std::min(int(fy), image.height - 2);
+    const double ty = fy - y0;
+    for (int x = 0; x < out.width; ++x) {
+      const double fx = std::clamp((x + 0.5) / factor - 0.5, 0.0, image.width - 1.0);
+      const int x0 = std::min(int(fx), image.width - 2);
+      const double tx = fx - x0;
+      const double top = (1 - tx) * image.at(x0, y0) + tx * image.at(x0 + 1, y0);
+      const double bottom = (1 - tx) * image.at(x0, y0 + 1) + tx * image.at(x0 + 1, y0 + 1);
+      out.values[std::size_t(y) * std::size_t(out.width) + std::size_t(x)] =
+          float((1 - ty) * top + ty * bottom);
+    }
+  }
+  return out;
+}
+#endif
+
+// The block path's sift of a variable photo field with 1 and 2 threads, in turns (the machine
+// is shared: the turns interleave the two, and the fastest of each counts), wall time. Every
+// output is compared byte for byte with the first one-thread output, and once more at 8
+// threads: false when any differs.
+bool threads(bool quick) {
+#if STIPPLE_BENCH_HAS_SIZING
+  const double factor = quick ? 1.0 : 3.4;
+  std::printf("== threads: block-path sift of camera.png x %.1f, r = sqrt(2) (1 + 9 g^2) ==\n",
+              factor);
+  const std::string path = std::string(STIPPLE_SHARED_DIR) + "/images/camera.png";
+  const sizing::GrayImage image = scaled_up(sizing::load_gray_image(path), factor);
+  const GridSizing field = sizing::stippling_sizing_field(image, std::sqrt(2.0), 9);
+  const auto in = maximal_poisson_disk_sample(field, {});
+  const int turns = quick ? 3 : 5;
+  const std::size_t counts[] = {1, 2};
+  double best[2] = {1e300, 1e300};
+  std::vector<Sample> reference;
+  SiftStats stats;
+  bool identical = true;
+  double cpu = 0;  // the process's CPU seconds in the last run: how much of the wall it filled
+  auto run = [&](std::size_t n) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n);
+    const double c0 = process_cpu_seconds(), t0 = now_seconds();
+    const auto out = sift(in, field, {}, &stats);
+    const double t = now_seconds() - t0;
+    cpu = process_cpu_seconds() - c0;
+    if (reference.empty()) {
+      reference = out;
+    } else if (out.size() != reference.size() ||
+               std::memcmp(out.data(), reference.data(), out.size() * sizeof(Sample)) != 0) {
+      identical = false;
+      std::printf("  %zu threads: output differs (%zu points, first run %zu)\n", n, out.size(),
+                  reference.size());
+    }
+    return t;
+  };
+  for (int turn = 0; turn < turns; ++turn) {
+    std::printf("  turn %d:", turn + 1);
+    for (int k = 0; k < 2; ++k) {
+      const double t = run(counts[k]);
+      best[k] = std::min(best[k], t);
+      std::printf(" %zu thread%s %.3f s (CPU %.3f s)", counts[k], counts[k] == 1 ? "" : "s", t,
+                  cpu);
+    }
+    std::printf("\n");
+  }
+  run(8);
+  const char* method = stats.method == SiftMethod::blocks ? "blocks" : "not the block path";
+  std::printf(
+      "%dx%d px, %zu -> %zu points (%s, %zu regions, %zu passes): 1 thread %.3f s (%.0f pts/s),"
+      " 2 threads %.3f s (%.0f pts/s), 1/2 = %.2fx; 1, 2, 8 threads byte-identical: %s\n\n",
+      image.width, image.height, in.size(), reference.size(), method, stats.regions, stats.passes,
+      best[0], double(in.size()) / best[0], best[1], double(in.size()) / best[1], best[0] / best[1],
+      identical ? "yes" : "NO");
+  if (!identical) std::fprintf(stderr, "bench_sift threads: outputs differ across threads\n");
+  return identical && stats.method == SiftMethod::blocks;
+#else
+  (void)quick;
+  std::printf("== threads: skipped (stipple::sizing not built) ==\n\n");
+  return true;
+#endif
+}
+
 // --- digest: FNV-1a of the outputs, inputs cached in a directory ----------------------------
 
 std::uint64_t fnv(const std::vector<Sample>& s) {
@@ -449,9 +551,11 @@ void digest(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // One thread: the sampler would otherwise run its rounds on every core, and the figures
-  // (sift/MPS above all) compare one thread's CPU time.
-  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  // One thread for every section but threads: the sampler would otherwise run its rounds on
+  // every core, and the figures (sift/MPS above all) compare one thread's CPU time. (A
+  // global_control limit is the smallest of those alive, so threads runs without this one.)
+  std::optional<tbb::global_control> one_thread(std::in_place,
+                                                tbb::global_control::max_allowed_parallelism, 1);
   bool quick = false;
   std::vector<std::string> sections;
   for (int i = 1; i < argc; ++i) {
@@ -476,6 +580,11 @@ int main(int argc, char** argv) {
       speed(quick);
     } else if (s == "table") {
       table(quick);
+    } else if (s == "threads") {
+      one_thread.reset();
+      const bool ok = threads(quick);
+      one_thread.emplace(tbb::global_control::max_allowed_parallelism, 1);
+      if (!ok) return 1;
     } else {
       std::fprintf(stderr, "bench_sift: unknown section %s\n", s.c_str());
       return 2;

@@ -29,7 +29,7 @@ struct BlockEntry {
   std::uint32_t index;
 };
 
-// What the sweep's regions share (see VarSifter::sweep_passes): the samples with their flags,
+// What the sweep's strips share (see VarSifter::sweep_passes): the samples with their flags,
 // the block lists and the radius bounds.
 struct BlockState {
   // In huge pages, reserved once for every pass (a fault per 4 KiB page costs microseconds in
@@ -38,12 +38,12 @@ struct BlockState {
   std::vector<std::uint8_t> alive;
   std::vector<std::uint8_t> now, next;  // dirty in this pass, in the next one
   std::vector<std::uint32_t> deferred;  // 0, or 1 + the order of a deferred visit (this pass)
-  std::vector<double> static_super;     // superblock bounds for the whole pass (regions)
+  std::vector<double> static_super;     // superblock bounds for the whole pass (strips)
   std::vector<std::vector<BlockEntry>> blocks;
   std::vector<double> block_r, super_r, field_max, field_min;
 };
 
-// Superblock bounds are read across regions (another region may be raising one): relaxed
+// Superblock bounds are read across strips (another strip may be raising one): relaxed
 // atomic accesses, whose values only ever prune (see scan_inside).
 double load_relaxed(const double& x) {
   return std::atomic_ref<double>(const_cast<double&>(x)).load(std::memory_order_relaxed);
@@ -75,10 +75,10 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
       : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
-    // A replacement turns two samples into one: at most n / 2 new ones in a sweep of one
-    // region, and regions reserve ranges of indices of at most their samples + 1 each
-    // (sweep_regions): no reallocation, ever.
-    samples_.reserve(2 * input.size() + kMaxRegions + 1);
+    // A replacement turns two samples into one: the samples made so far and the live ones
+    // number at most n, and the strips of a phase reserve ranges of indices of at most their
+    // guard rows' live samples + 1 each (sweep_phase): no reallocation, ever.
+    samples_.reserve(2 * input.size() + kMaxStrips + 1);
     samples_.assign(input.begin(), input.end());
   }
 
@@ -105,7 +105,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     inv_side_ = 1 / block_;
     columns_ = static_cast<std::size_t>(domain_.width * inv_side_) + 1;
     rows_ = static_cast<std::size_t>(domain_.height * inv_side_) + 1;
-    hi_ = rows_;
+    hi_ = sweep_hi_ = rows_;
     blocks_.assign(columns_ * rows_, {});
     block_r_.assign(columns_ * rows_, 0);
     super_ = kSuper * block_;
@@ -198,20 +198,35 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   // neighbours are filtered from one scan per u, shared by all of u's partners (only a
   // replacement changes the blocks, and it removes u).
   //
-  // Regions. A large input is cut at seams (rows of blocks, chosen from the input alone, never
-  // from the number of threads) into horizontal regions, each swept as above by a copy of
-  // this sifter on its own thread, with random numbers of its own and new samples numbered in
-  // a range of its own. A region touches only its own blocks: a sample whose scans (its
-  // partners', its candidates', the redundancy checks of the candidates) would read a block
-  // of another region, or could depend on the radius bound of another region's superblock,
-  // is deferred instead (scan_inside), and the deferred samples are then visited one after
-  // the other, region by region. So the regions never race, and every pass gives the same
-  // output whatever the threads and however they are scheduled. Pairs of a pass are tried
-  // once: from the region's sweep order, deferred samples after all of their region's
-  // others, in the order they were deferred.
+  // Strips. An input of more than a few thousand samples is cut at seams (rows of blocks,
+  // chosen from the input alone, never from the number of threads) into horizontal strips,
+  // each swept as above by a copy of this sifter, with random numbers of its own and new
+  // samples numbered in a range of its own. A pass sweeps the even strips side by side, then
+  // the odd ones. A strip's copy visits the samples of its own rows but may read and change
+  // the blocks up to the middle of each neighbouring strip (its guard rows [lo_, hi_)): the
+  // strips of one phase are at least a strip apart, so their guard rows never overlap and
+  // the neighbours they reach into are idle meanwhile. A sample whose scans (its partners',
+  // its candidates', the redundancy checks of the candidates) would read a block beyond the
+  // guard rows, or could depend on the radius bound of a superblock beyond them, is deferred
+  // instead (scan_inside: only large disks near a guard edge), and the deferred samples are
+  // visited one after the other at the end of the pass. So the copies never race, and every
+  // pass gives the same output whatever the threads and however they are scheduled. Pairs of
+  // a pass are tried once: in the order even strips (each in its sweep order), odd strips,
+  // then the deferred samples in the order they were deferred.
   std::size_t sweep_position(double x, double y) const {
-    const std::size_t cx = column_of(x), cy = row_of(y) - lo_, strip = cy / strip_rows_;
+    const std::size_t cx = column_of(x), cy = row_of(y) - sweep_lo_, strip = cy / strip_rows_;
     return (strip * columns_ + cx) * strip_rows_ + (cy - strip * strip_rows_);
+  }
+
+  // Whether the dirty sample v (not deferred) at (x, y) was visited before the sample at sweep
+  // `position` of this copy's rows: a sample of a neighbouring strip was when this is the
+  // second phase (the strips of one phase never reach each other's rows).
+  bool visited_before(double x, double y, std::uint32_t v, std::size_t position,
+                      std::uint32_t u) const {
+    const std::size_t cy = row_of(y);
+    if (cy < sweep_lo_ || cy >= sweep_hi_) return second_phase_;
+    const std::size_t pv = sweep_position(x, y);
+    return pv < position || (pv == position && v < u);
   }
 
   void sweep_passes(SiftStats& stats) {
@@ -229,7 +244,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       if (seams.empty()) {
         sweep_rows(stats);
       } else {
-        sweep_regions(seams, stats);
+        sweep_strips(seams, stats);
       }
       if (stats.pairs_tried == tried) {
         --stats.passes;
@@ -242,8 +257,10 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   }
 
   // The seams (rows of blocks, multiples of kSuper, increasing) that cut the sweep into
-  // regions of about equal numbers of samples, each moved within a few superblock rows to
-  // where the radii are smallest (fewer deferred samples); none for a small input.
+  // strips of about equal numbers of samples, each moved within a few superblock rows to
+  // where the radii are smallest (fewer deferred samples) as far as every strip keeps its
+  // least height; none when fewer than three strips would do (two would sweep one after the
+  // other).
   std::vector<std::size_t> choose_seams() const {
     std::vector<std::size_t> per_row(rows_, 0);
     std::vector<double> row_r(rows_, 0);
@@ -256,12 +273,17 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       }
       total += per_row[cy];
     }
-    std::size_t k = 1;
-    while (k < kMaxRegions && total / (2 * k) >= kMinRegionSamples) k *= 2;
-    // A region must be taller than the reach of the scans checked near its seams.
-    const double reach = 6 * rmax_ + 2 * super_ + 2 * block_;
-    while (k > 1 && double(rows_) * block_ / double(k) < reach) k /= 2;
-    if (k == 1) return {};
+    // A strip is at least kMinStripRadii largest radii tall (so that its guard rows reach
+    // half of that into its neighbours) and two superblocks (so that its middle is a
+    // superblock row), and holds kMinStripSamples samples.
+    const std::size_t min_rows =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(kMinStripRadii * rmax_ /
+                                                                    (double(kSuper) * block_)))) *
+        kSuper;
+    std::size_t k = std::min({kMaxStrips, total / kMinStripSamples, rows_ / min_rows});
+    if (k < 3) return {};
+    // As many strips in each phase, an even number.
+    if (k > 4) k = k / 4 * 4;
     std::vector<std::size_t> below(rows_ + 1, 0);  // samples in the rows below each row
     for (std::size_t cy = 0; cy < rows_; ++cy) below[cy + 1] = below[cy] + per_row[cy];
     const std::size_t span = std::max<std::size_t>(
@@ -285,18 +307,27 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
                           best_off = best > at ? best - at : at - best;
         if (r < best_r || (r == best_r && off < best_off)) best_r = r, best = c;
       }
+      // Room for this strip and for the ones above (k <= rows_ / min_rows: there is).
+      best = best / kSuper * kSuper;  // rows_ need not be a multiple
       const std::size_t previous = seams.empty() ? 0 : seams.back();
-      if (best >= previous + 2 * kSuper && best + 2 * kSuper <= rows_) seams.push_back(best);
+      const std::size_t highest = (rows_ - (k - j) * min_rows) / kSuper * kSuper;
+      seams.push_back(std::clamp(best, previous + min_rows, highest));
     }
     return seams;
   }
 
-  // Pass `stats.passes` over the regions between `seams`, then over their deferred samples.
-  void sweep_regions(const std::vector<std::size_t>& seams, SiftStats& stats) {
+  struct Strip {
+    std::size_t index, lo, hi, guard_lo, guard_hi;  // rows of blocks (guard: may touch)
+  };
+
+  // Pass `stats.passes` over the strips between `seams`: the even ones side by side, the odd
+  // ones side by side, then their deferred samples.
+  void sweep_strips(const std::vector<std::size_t>& seams, SiftStats& stats) {
     BlockState& st = *state_;
     const std::size_t k = seams.size() + 1;
-    std::vector<std::size_t> lo(k, 0), hi(k, rows_);
+    std::vector<std::size_t> lo(k, 0), hi(k, rows_), mid(k);
     for (std::size_t j = 0; j + 1 < k; ++j) hi[j] = lo[j + 1] = seams[j];
+    for (std::size_t j = 0; j < k; ++j) mid[j] = lo[j] + (hi[j] - lo[j]) / (2 * kSuper) * kSuper;
     // Each superblock's bound for the whole pass: its samples' radii and the field's.
     st.static_super.assign(super_r_.size(), 0);
     for (std::size_t cy = 0; cy < rows_; ++cy) {
@@ -308,11 +339,33 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     for (std::size_t i = 0; i < super_r_.size(); ++i) {
       st.static_super[i] = std::max(st.static_super[i], super_r_[i]);
     }
-    // New samples: a range of indices a region. A replacement removes two samples of the
-    // region and adds one, so a region makes fewer than it has samples.
+    std::vector<std::uint32_t> deferred;  // in the order they are visited
+    for (std::size_t phase = 0; phase < 2; ++phase) {
+      std::vector<Strip> strips;
+      for (std::size_t j = phase; j < k; j += 2) {
+        strips.push_back(
+            {j, lo[j], hi[j], j == 0 ? 0 : mid[j - 1], j + 1 == k ? rows_ : mid[j + 1]});
+      }
+      sweep_phase(strips, phase == 1, stats, deferred);
+    }
+    // The deferred samples, with every block in reach.
+    for (const std::uint32_t u : deferred) {
+      if (alive_[u] && st.now[u]) visit(u, 0, stats);
+    }
+  }
+
+  // One phase of sweep_strips: `strips` side by side (their guard rows do not overlap), then
+  // their new samples moved next to each other in strip order, their deferred samples ranked
+  // after those of `deferred` and appended to it.
+  void sweep_phase(const std::vector<Strip>& strips, bool second, SiftStats& stats,
+                   std::vector<std::uint32_t>& deferred) {
+    BlockState& st = *state_;
+    const std::size_t k = strips.size();
+    // New samples: a range of indices a strip. A replacement removes two samples of the guard
+    // rows and adds one there, so a strip makes fewer than its guard rows have samples.
     std::vector<std::uint32_t> base(k), cap(k, 1);
     for (std::size_t j = 0; j < k; ++j) {
-      for (std::size_t b = lo[j] * columns_; b < hi[j] * columns_; ++b) {
+      for (std::size_t b = strips[j].guard_lo * columns_; b < strips[j].guard_hi * columns_; ++b) {
         cap[j] += static_cast<std::uint32_t>(blocks_[b].size());
       }
     }
@@ -322,42 +375,57 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       size += cap[j];
     }
     if (size >= kNoIndex) throw std::length_error("sift: too many samples");
+    const std::size_t old_size = samples_.size();
     samples_.resize(size);
     alive_.resize(size, 0);
     st.now.resize(size, 1);
     st.next.resize(size, 0);
     st.deferred.resize(size, 0);
-    std::vector<VarSifter> regions;
-    regions.reserve(k);
-    std::vector<SiftStats> region_stats(k);
+    std::vector<VarSifter> copies;
+    copies.reserve(k);
+    std::vector<SiftStats> strip_stats(k);
     for (std::size_t j = 0; j < k; ++j) {
-      VarSifter& r = regions.emplace_back(*this);
-      r.lo_ = lo[j];
-      r.hi_ = hi[j];
+      VarSifter& r = copies.emplace_back(*this);
+      r.lo_ = strips[j].guard_lo;
+      r.hi_ = strips[j].guard_hi;
+      r.sweep_lo_ = strips[j].lo;
+      r.sweep_hi_ = strips[j].hi;
+      r.second_phase_ = second;
       r.guarded_ = true;
+      // The first strip of each phase reports, for half of the pass.
       r.report_ = j == 0;
+      r.progress_from_ = second ? 0.5 : 0;
+      r.progress_span_ = 0.5;
       r.slot_next_ = base[j];
       r.slot_end_ = base[j] + cap[j];
-      r.rng_ = Rng::derive(options_.seed, (std::uint64_t(stats.passes) << 8) + j);
+      r.rng_ = Rng::derive(options_.seed, (std::uint64_t(stats.passes) << 8) + strips[j].index);
       r.dropped_ = 0;
       r.deferred_list_.clear();
-      region_stats[j].passes = stats.passes;
+      strip_stats[j].passes = stats.passes;
     }
-    tbb::parallel_for(std::size_t(0), k,
-                      [&](std::size_t j) { regions[j].sweep_rows(region_stats[j]); });
-    progress_.raise_to(regions[0].progress_);
-    // The regions' new samples, moved next to each other in region order.
-    std::uint32_t to = base[0];
-    std::uint32_t order = 0;
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, k, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t j = range.begin(); j != range.end(); ++j) {
+            copies[j].sweep_rows(strip_stats[j]);
+          }
+        },
+        tbb::simple_partitioner());
+    progress_.raise_to(copies[0].progress_);
+    visited_ = copies[0].visited_;  // the reports go on every 4096 visits of the first strips
+    // The strips' new samples, moved next to each other in strip order.
+    std::uint32_t to = static_cast<std::uint32_t>(old_size);
+    std::uint32_t order = static_cast<std::uint32_t>(deferred.size());
     for (std::size_t j = 0; j < k; ++j) {
-      stats.pairs_tried += region_stats[j].pairs_tried;
-      stats.pairs_replaced += region_stats[j].pairs_replaced;
-      dropped_ += regions[j].dropped_;
-      const std::uint32_t used = regions[j].slot_next_ - base[j];
+      stats.pairs_tried += strip_stats[j].pairs_tried;
+      stats.pairs_replaced += strip_stats[j].pairs_replaced;
+      dropped_ += copies[j].dropped_;
+      const std::uint32_t used = copies[j].slot_next_ - base[j];
       for (std::uint32_t i = 0; i < used; ++i) move_sample(base[j] + i, to + i);
-      for (std::uint32_t& u : regions[j].deferred_list_) {
+      for (std::uint32_t u : copies[j].deferred_list_) {
         if (u >= base[j] && u < base[j] + cap[j]) u = u - base[j] + to;
         st.deferred[u] = ++order;
+        deferred.push_back(u);
       }
       to += used;
     }
@@ -366,12 +434,6 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     st.now.resize(to);
     st.next.resize(to);
     st.deferred.resize(to);
-    // The deferred samples, with every block in reach.
-    for (std::size_t j = 0; j < k; ++j) {
-      for (const std::uint32_t u : regions[j].deferred_list_) {
-        if (alive_[u] && st.now[u]) visit(u, 0, stats);
-      }
-    }
   }
 
   // Moves new sample `from` to index `to` (<= from) with its flags and its block entry.
@@ -390,13 +452,14 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     }
   }
 
-  // One sweep of the rows [lo_, hi_) of blocks.
+  // One sweep of the rows [sweep_lo_, sweep_hi_) of blocks.
   void sweep_rows(SiftStats& stats) {
     const std::vector<std::uint8_t>& now = state_->now;
-    const std::size_t strips = (hi_ - lo_ + strip_rows_ - 1) / strip_rows_;
-    const double blocks = double((hi_ - lo_) * columns_);
+    const std::size_t strips = (sweep_hi_ - sweep_lo_ + strip_rows_ - 1) / strip_rows_;
+    const double blocks = double((sweep_hi_ - sweep_lo_) * columns_);
     for (std::size_t strip = 0; strip < strips; ++strip) {
-      const std::size_t y0 = lo_ + strip * strip_rows_, y1 = std::min(hi_, y0 + strip_rows_);
+      const std::size_t y0 = sweep_lo_ + strip * strip_rows_,
+                        y1 = std::min(sweep_hi_, y0 + strip_rows_);
       for (std::size_t cx = 0; cx < columns_; ++cx) {
         for (std::size_t cy = y0; cy < y1; ++cy) {
           const std::vector<Entry>& list = blocks_[cy * columns_ + cx];
@@ -407,7 +470,8 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
           for (const std::uint32_t u : visit_) {
             if (!alive_[u] || !now[u]) continue;
             if (report_ && progress_.enabled() && (++visited_ & 4095) == 0) {
-              progress_.report(double((cy - lo_) * columns_ + cx) / blocks, stats.passes);
+              const double done = double((cy - sweep_lo_) * columns_ + cx) / blocks;
+              progress_.report(progress_from_ + progress_span_ * done, stats.passes);
             }
             visit(u, position, stats);
           }
@@ -447,9 +511,8 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       if (st.now[v]) {  // visited before u in this pass: the pair was tried then
         if (rank != 0) {
           if (st.deferred[v] == 0 || st.deferred[v] < rank) return;
-        } else if (st.deferred[v] == 0) {
-          const std::size_t pv = sweep_position(e.x, e.y);
-          if (pv < position || (pv == position && v < u)) return;
+        } else if (st.deferred[v] == 0 && visited_before(e.x, e.y, v, position, u)) {
+          return;
         }
       }
       partners_.push_back(v);
@@ -990,7 +1053,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   const SiftOptions& options_;
   Domain domain_;
   Rng rng_;
-  // Shared by the copies that sweep the regions: a copy binds these references to the same
+  // Shared by the copies that sweep the strips: a copy binds these references to the same
   // state and has scratch, random numbers and counters of its own.
   std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();
   detail::HugeVector<Sample>& samples_ = state_->samples;
@@ -1007,16 +1070,22 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   std::vector<double>& field_max_ = state_->field_max;  // per block
   std::vector<double>& field_min_ = state_->field_min;
   std::size_t strip_rows_ = 1;  // of blocks, for the sweep
-  // The rows of blocks this copy sweeps, whether its scans are confined to them, whether it
-  // reports progress, its range of new indices, its deferred samples (sweep_regions).
-  std::size_t lo_ = 0, hi_ = 0;
-  bool guarded_ = false, report_ = true;
+  // The rows of blocks this copy sweeps, the rows it may touch, whether its scans are
+  // confined to those, whether it sweeps the second phase of a pass, whether and for which
+  // part of the pass it reports progress, its range of new indices, its deferred samples
+  // (sweep_strips).
+  std::size_t sweep_lo_ = 0, sweep_hi_ = 0, lo_ = 0, hi_ = 0;
+  bool guarded_ = false, second_phase_ = false, report_ = true;
+  double progress_from_ = 0, progress_span_ = 1;
   std::uint32_t slot_next_ = 0, slot_end_ = 0;
   std::vector<std::uint32_t> deferred_list_;
   std::size_t visited_ = 0;
   PassProgress progress_{options_.progress};
-  static constexpr std::size_t kMaxRegions = 8;
-  static constexpr std::size_t kMinRegionSamples = 16384;
+  // At most kMaxStrips strips of at least kMinStripSamples samples and kMinStripRadii
+  // largest radii each (choose_seams).
+  static constexpr std::size_t kMaxStrips = 8;
+  static constexpr std::size_t kMinStripSamples = 2048;
+  static constexpr double kMinStripRadii = 4;
   std::vector<std::uint32_t> visit_, partners_;
   std::vector<Entry> cands_;
 
