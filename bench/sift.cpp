@@ -23,6 +23,7 @@
 
 #include <sys/resource.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "memory_counter.hpp"
 #include "stipple/sampling/maximal_poisson_disk_sample.hpp"
@@ -389,10 +390,13 @@ bool threads(bool quick) {
   SiftStats stats;
   bool identical = true;
   double cpu = 0;  // the process's CPU seconds in the last run: how much of the wall it filled
+  // A task arena of n threads (global_control, once lowered and raised again, left TBB's
+  // workers asleep in later runs).
   auto run = [&](std::size_t n) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n);
+    tbb::task_arena arena(static_cast<int>(n));
     const double c0 = process_cpu_seconds(), t0 = now_seconds();
-    const auto out = sift(in, field, {}, &stats);
+    std::vector<Sample> out;
+    arena.execute([&] { out = sift(in, field, {}, &stats); });
     const double t = now_seconds() - t0;
     cpu = process_cpu_seconds() - c0;
     if (reference.empty()) {
@@ -553,9 +557,9 @@ void digest(const std::string& dir) {
 int main(int argc, char** argv) {
   // One thread for every section but threads: the sampler would otherwise run its rounds on
   // every core, and the figures (sift/MPS above all) compare one thread's CPU time. (A
-  // global_control limit is the smallest of those alive, so threads runs without this one.)
-  std::optional<tbb::global_control> one_thread(std::in_place,
-                                                tbb::global_control::max_allowed_parallelism, 1);
+  // global_control limit is the smallest of those alive, and once lowered and raised again it
+  // left TBB's workers asleep: threads runs first, without it.)
+  std::optional<tbb::global_control> one_thread;
   bool quick = false;
   std::vector<std::string> sections;
   for (int i = 1; i < argc; ++i) {
@@ -571,7 +575,12 @@ int main(int argc, char** argv) {
     }
   }
   if (sections.empty()) sections = {"density", "camera", "speed", "table"};
+  std::stable_partition(sections.begin(), sections.end(),
+                        [](const std::string& s) { return s == "threads"; });
   for (const std::string& s : sections) {
+    if (s != "threads" && !one_thread) {
+      one_thread.emplace(tbb::global_control::max_allowed_parallelism, 1);
+    }
     if (s == "density") {
       density(quick);
     } else if (s == "camera") {
@@ -581,10 +590,7 @@ int main(int argc, char** argv) {
     } else if (s == "table") {
       table(quick);
     } else if (s == "threads") {
-      one_thread.reset();
-      const bool ok = threads(quick);
-      one_thread.emplace(tbb::global_control::max_allowed_parallelism, 1);
-      if (!ok) return 1;
+      if (!threads(quick)) return 1;
     } else {
       std::fprintf(stderr, "bench_sift: unknown section %s\n", s.c_str());
       return 2;

@@ -528,10 +528,15 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + kBlockReach);
       if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
     });
-    if (check) {  // a replacement checks the candidates its disk covers for redundancy
+    if (check) {
+      // A replacement checks the candidates its disk covers for redundancy: scans of
+      // (e, r_e), each inside the one of (u, far) when |u - e| + r_e <= far (its window, and
+      // every superblock in reach of it, lie within those of u's scan).
+      double far = 0;
       for (const Entry& e : cands_) {
-        if (!scan_inside(e.x, e.y, e.r)) return defer(u);
+        far = std::max(far, std::hypot(e.x - su.x, e.y - su.y) + e.r);
       }
+      if (!scan_inside(su.x, su.y, far)) return defer(u);
     }
     for (const std::uint32_t v : partners_) {
       ++stats.pairs_tried;
@@ -543,7 +548,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   }
 
   // Whether scan(x, y, reach) reads only blocks of the rows [lo_, hi_), and no superblock
-  // outside them can widen its window, now or later in this pass: every superblock is taken at
+  // outside them is in its reach, now or later in this pass: every superblock is taken at
   // the most its bound can reach in this pass (a replacement made after this check raises the
   // bounds of its own superblocks, before the redundancy checks scan).
   bool scan_inside(double x, double y, double reach) const {
@@ -658,13 +663,13 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       const double dy = std::max({0.0, by0 - y, y - by1});
       for (std::size_t sx = std::min(ax0, scolumns_ - 1); sx <= ax1; ++sx) {
         const double r = bound(sy * scolumns_ + sx);
-        if (r <= local) continue;
+        if (r <= local && !other) continue;  // any superblock outside in reach counts
         const double bx0 = double(sx) * super_, bx1 = bx0 + super_;
         const double dx = std::max({0.0, bx0 - x, x - bx1});
         const double limit = (reach + r) * (1 + kBlockReach) + kBlockSlack * super_;
         if (dx * dx + dy * dy < limit * limit) {
           outside |= other;
-          local = r;
+          local = std::max(local, r);
         }
       }
     }

@@ -6,7 +6,7 @@
 // checks. A strip that reached beyond its guard rows would throw.
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,11 +43,12 @@ struct Run {
   SiftStats stats;
 };
 
-Run sift_with(std::size_t threads, const std::vector<Sample>& in, const SizingField& field,
+// In an arena of `threads` threads (TBB may still run it on fewer).
+Run sift_with(int threads, const std::vector<Sample>& in, const SizingField& field,
               const SiftOptions& options) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  tbb::task_arena arena(threads);
   Run run;
-  run.out = sift(in, field, options, &run.stats);
+  arena.execute([&] { run.out = sift(in, field, options, &run.stats); });
   return run;
 }
 
@@ -71,7 +72,7 @@ void expect_split_and_identical(const SizingField& field, std::size_t strips) {
     EXPECT_TRUE(find_conflicts(one.out).empty());
     EXPECT_TRUE(uncovered_power_vertices(one.out, field.domain()).covered());
     for (const Sample& s : one.out) EXPECT_TRUE(field.domain().contains(s.x, s.y));
-    for (std::size_t n : {2, 3}) {
+    for (int n : {2, 3}) {
       const Run many = sift_with(n, in, field, options);
       EXPECT_EQ(many.stats.regions, one.stats.regions) << n << " threads";
       EXPECT_EQ(many.stats.pairs_tried, one.stats.pairs_tried) << n << " threads";
@@ -124,9 +125,9 @@ TEST(SiftStrips, ProgressRisesToOne) {
   std::vector<double> seen;
   SiftOptions options;
   options.progress = [&](double f) { seen.push_back(f); };
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  tbb::task_arena arena(2);
   SiftStats stats;
-  sift(in, *field, options, &stats);
+  arena.execute([&] { sift(in, *field, options, &stats); });
   EXPECT_GE(stats.regions, 3u);
   ASSERT_GE(seen.size(), 3u);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
