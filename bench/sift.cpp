@@ -389,9 +389,10 @@ bool threads(bool quick) {
   std::vector<Sample> reference;
   SiftStats stats;
   bool identical = true;
-  double cpu = 0;  // the process's CPU seconds in the last run: how much of the wall it filled
-  // A task arena of n threads (global_control, once lowered and raised again, left TBB's
-  // workers asleep in later runs).
+  // The process's CPU seconds in the last run: against its wall time, how many cores it had
+  // (the machine is shared: a 2-thread run with CPU = wall found the other core taken).
+  double cpu = 0;
+  // Each run in a task arena of n threads.
   auto run = [&](std::size_t n) {
     tbb::task_arena arena(static_cast<int>(n));
     const double c0 = process_cpu_seconds(), t0 = now_seconds();
@@ -557,8 +558,7 @@ void digest(const std::string& dir) {
 int main(int argc, char** argv) {
   // One thread for every section but threads: the sampler would otherwise run its rounds on
   // every core, and the figures (sift/MPS above all) compare one thread's CPU time. (A
-  // global_control limit is the smallest of those alive, and once lowered and raised again it
-  // left TBB's workers asleep: threads runs first, without it.)
+  // global_control limit is the smallest of those alive: threads runs first, without it.)
   std::optional<tbb::global_control> one_thread;
   bool quick = false;
   std::vector<std::string> sections;
