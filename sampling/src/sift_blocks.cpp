@@ -1090,7 +1090,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   // largest radii each (choose_seams).
   static constexpr std::size_t kMaxStrips = 8;
   static constexpr std::size_t kMinStripSamples = 2048;
-  static constexpr double kMinStripRadii = 4;
+  static constexpr double kMinStripRadii = 6;
   std::vector<std::uint32_t> visit_, partners_;
   std::vector<Entry> cands_;
 

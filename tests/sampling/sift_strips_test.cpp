@@ -96,7 +96,7 @@ TEST(SiftStrips, SmallPhotoFieldIsSplitAndThreadCountDoesNotMatter) {
 // About 45k samples (as many as camera.png): eight strips, four a phase.
 TEST(SiftStrips, PhotoFieldInEightStrips) {
   const double rmin = std::sqrt(2.0);
-  const auto field = test::grid_field(640, 520, 1.0, [&](double x, double y, int, int) {
+  const auto field = test::grid_field(440, 760, 1.0, [&](double x, double y, int, int) {
     const double g = photo_gray(x, y);
     return rmin * (1 + 9 * g * g);
   });
