@@ -1058,7 +1058,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   const SiftOptions& options_;
   Domain domain_;
   Rng rng_;
-  // Shared by the copies that sweep the strips: a copy binds these references to the same
+  // Shared by the copies that sweep the regions: a copy binds these references to the same
   // state and has scratch, random numbers and counters of its own.
   std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();
   detail::HugeVector<Sample>& samples_ = state_->samples;
