@@ -18,6 +18,7 @@
 #include "sift_common.hpp"
 #include "sift_corners.hpp"
 #include "sift_geometry.hpp"
+#include "sift_judge.hpp"
 #include "sift_passes.hpp"
 #include "sift_search.hpp"
 
@@ -70,6 +71,68 @@ void store_relaxed(double& x, double v) {
 // Redundant samples, whose own disk misses their power cell (their disk is covered by the
 // others': this includes CGAL's hidden vertices), are dropped at the start and whenever a new
 // disk covers a centre.
+
+// The blocks' neighbourhood for the shared judge (sift_judge.hpp): a radius per disk, the
+// field's radius at o, and its bounds over a square, from the blocks' bounds first.
+struct BlockNeighbourhood {
+  struct Disk {  // relative to the pair's midpoint
+    double x, y, r, r2;
+    std::uint32_t index;
+    float angle;
+  };
+  static constexpr bool kEndsFirstFound = false;
+  static constexpr bool kVectorLoops = false;
+
+  const SizingField* field = nullptr;
+  const std::vector<double>* field_max = nullptr;  // per block
+  const std::vector<double>* field_min = nullptr;
+  CellIndex blocks;
+  Domain domain;
+
+  double r(const Disk& k) const { return k.r; }
+  double r2(const Disk& k) const { return k.r2; }
+  double radius_at(double x, double y) const { return field->radius(x, y); }
+  bool crossings(double ax, double ay, double ra, double ra2, double bx, double by, double rb,
+                 double rb2, Vec (&x)[2]) const {
+    return circle_crossings({ax, ay}, ra, ra2, {bx, by}, rb, rb2, x);
+  }
+  bool square_reaches(double x0, double y0, double x1, double y1, double far2) const {
+    // Cheaper bounds from the blocks first, often enough.
+    const double loose = field_bound(x0, y0, x1, y1);
+    if (far2 >= loose * loose) return false;
+    const double low = field_low(x0, y0, x1, y1);
+    if (far2 < low * low) return true;
+    const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain.width),
+                      std::min(y1, domain.height)};
+    const double rmax = field->radius_range(clamped).max;
+    return far2 < rmax * rmax;
+  }
+
+  // An upper bound of the field's radius over the box (global coordinates).
+  double field_bound(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = blocks.column_of(x0), cx1 = blocks.column_of(x1);
+    const std::size_t cy0 = blocks.row_of(y0), cy1 = blocks.row_of(y1);
+    double r = 0;
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        r = std::max(r, (*field_max)[cy * blocks.columns_ + cx]);
+      }
+    }
+    return r;
+  }
+  // A lower bound of the field's radius over the box ∩ domain (global coordinates).
+  double field_low(double x0, double y0, double x1, double y1) const {
+    const std::size_t cx0 = blocks.column_of(x0), cx1 = blocks.column_of(x1);
+    const std::size_t cy0 = blocks.row_of(y0), cy1 = blocks.row_of(y1);
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
+      for (std::size_t cx = cx0; cx <= cx1; ++cx) {
+        r = std::min(r, (*field_min)[cy * blocks.columns_ + cx]);
+      }
+    }
+    return r;
+  }
+};
 
 class VarSifter : CellIndex {  // CellIndex: the blocks
  public:
@@ -158,6 +221,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
         sr = std::max(sr, block_r_[cy * columns_ + cx]);
       }
     }
+    judge_.neighbourhood() = {&field_, &field_max_, &field_min_, *this, domain_};
     return true;
   }
 
@@ -526,11 +590,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   }
 
   using Entry = BlockEntry;
-  struct Disk {  // relative to the pair's midpoint
-    double x, y, r, r2;
-    std::uint32_t index;
-    float angle;
-  };
+  using Disk = BlockNeighbourhood::Disk;
 
   // A region about to touch what is not its own: scan_inside and near_seam keep this from
   // happening; checked all the same, as it would be a race.
@@ -724,203 +784,17 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   }
 
   // --- one pair --------------------------------------------------------------------------------
+  // judge_ (sift_judge.hpp) judges it; here, how N is found and the blocks updated.
 
-  // Whether x (relative to the midpoint) may lie in the closed void; tolerant both ways, so
-  // that a point near a border counts as in the void (a corner too many only over-constrains).
-  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b) const {
-    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
-        y > dom_y1_ + tolerance_) {
-      return false;
-    }
-    bool in_pair = false;
-    for (const Disk* c : {&dp_, &dq_}) {
-      const double dx = x - c->x, dy = y - c->y;
-      in_pair |= dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance);
-    }
-    if (!in_pair) return false;
-    for (const Disk& k : near_) {
-      const double dx = x - k.x, dy = y - k.y;
-      if (dx * dx + dy * dy < k.r2 * (1 - kInsideTolerance) && k.index != skip_a &&
-          k.index != skip_b) {
-        return false;
-      }
-    }
-    return true;
+ public:
+  // The path and its counters into stats.
+  void describe(SiftStats& stats) const {
+    stats.method = SiftMethod::blocks;
+    stats.near_list_gathers = judge_.near().gathers();
+    stats.near_list_overflows = judge_.near().overflows();
   }
 
-  bool add_corner(double x, double y) { return corners_.add(x, y); }
-
-  bool add_crossings(const Disk& a, const Disk& b) {
-    Vec crossings[2];
-    if (!circle_crossings({a.x, a.y}, a.r, a.r2, {b.x, b.y}, b.r, b.r2, crossings)) return true;
-    for (const Vec& x : crossings) {
-      if (in_void(x.x, x.y, a.index, b.index) && !add_corner(x.x, x.y)) return false;
-    }
-    return true;
-  }
-
-  bool add_border_corners() {
-    const Circle pair[2] = {Circle{dp_.x, dp_.y, dp_.r2, dp_.index},
-                            Circle{dq_.x, dq_.y, dq_.r2, dq_.index}};
-    return sift_detail::add_border_corners(
-        dom_x0_, dom_y0_, dom_x1_, dom_y1_,
-        [this](double x, double y, std::uint32_t index) { return in_void(x, y, index, kNoIndex); },
-        [this](double x, double y) { return add_corner(x, y); }, pair, near_,
-        [](const Disk& k) { return k.r2; });
-  }
-
-  // Every corner of the void; false as soon as two are too far apart. The centres and the
-  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
-  // void's far ends) first, where most pairs are rejected, then everything else.
-  bool find_corners() {
-    for (const Disk* c : {&dp_, &dq_}) {
-      if (in_void(c->x, c->y, kNoIndex, kNoIndex) && !add_corner(c->x, c->y)) return false;
-    }
-    const std::size_t n = near_.size();
-    const double len = std::sqrt(dp_.x * dp_.x + dp_.y * dp_.y);
-    const double ux = len > 0 ? dp_.x / len : 1, uy = len > 0 ? dp_.y / len : 0;
-    auto before = [](const Disk& a, const Disk& b) {
-      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
-    };
-    // The angular neighbours across the axis at both ends, found before sorting (in the sorted
-    // order they are near_[n - 1], near_[0] and the pair around angle 2): the ring pairs tried
-    // first below, where most rejections happen. Trying them here, with the same orientation,
-    // spares the sorts for the pairs they reject, and gives the same corners.
-    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
-    for (std::size_t i = 0; i < n; ++i) {
-      Disk& k = near_[i];
-      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
-      if (before(k, near_[first])) first = i;
-      if (before(near_[last], k)) last = i;
-      if (k.angle < 2 && (below_pi == n || before(near_[below_pi], k))) below_pi = i;
-      if (k.angle >= 2 && (above_pi == n || before(k, near_[above_pi]))) above_pi = i;
-    }
-    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
-    if (n >= 2) {
-      // The ring pair (n - 1, 0); with two disks the ring holds (0, 1) only.
-      const Disk& a = near_[n == 2 ? first : last];
-      const Disk& b = near_[n == 2 ? last : first];
-      done[0][0] = a.index;
-      done[0][1] = b.index;
-      if (!add_crossings(a, b)) return false;
-    }
-    if (below_pi != n && above_pi != n && n >= 3) {
-      done[1][0] = near_[below_pi].index;
-      done[1][1] = near_[above_pi].index;
-      if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
-    }
-    std::sort(near_.begin(), near_.end(), before);
-    if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t) {
-          return add_crossings(a, b);
-        })) {
-      return false;
-    }
-    if (!add_crossings(dp_, dq_)) return false;
-    for (const Disk& k : near_) {
-      if (!add_crossings(dp_, k) || !add_crossings(dq_, k)) return false;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 2; j < n; ++j) {
-        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
-        if (!add_crossings(near_[i], near_[j])) return false;
-      }
-    }
-    const double ex0 = std::min(dp_.x - dp_.r, dq_.x - dq_.r) - tolerance_;
-    const double ex1 = std::max(dp_.x + dp_.r, dq_.x + dq_.r) + tolerance_;
-    const double ey0 = std::min(dp_.y - dp_.r, dq_.y - dq_.r) - tolerance_;
-    const double ey1 = std::max(dp_.y + dp_.r, dq_.y + dq_.r) + tolerance_;
-    if (ex0 < dom_x0_ || ex1 > dom_x1_ || ey0 < dom_y0_ || ey1 > dom_y1_) {
-      if (!add_border_corners()) return false;
-    }
-    return true;
-  }
-
-  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
-  double judge(double ox, double oy) {
-    if (!domain_.contains(ox, oy)) return 0;
-    const Vec o{ox - origin_.x, oy - origin_.y};
-    {
-      const double px = o.x - dp_.x, py = o.y - dp_.y, qx = o.x - dq_.x, qy = o.y - dq_.y;
-      if (px * px + py * py >= dp_.r2 && qx * qx + qy * qy >= dq_.r2) return 0;
-    }
-    for (const Disk& k : near_) {
-      const double dx = o.x - k.x, dy = o.y - k.y;
-      if (dx * dx + dy * dy < k.r2 * (1 + kConflictMargin)) return 0;
-    }
-    // The corners against the largest radius first: a field look-up only for a likely o.
-    double worst = 0;
-    for (const Vec& c : corners_.points()) {
-      const double dx = c.x - o.x, dy = c.y - o.y;
-      worst = std::max(worst, dx * dx + dy * dy);
-    }
-    if (worst >= reach_limit_) return 0;
-    const double r = field_.radius(ox, oy);
-    const double limit = r * r * (1 - kCoverMargin);
-    if (worst >= limit) return 0;
-    // The farthest point of each circle from o, when it may lie in the void.
-    auto far_ok = [&](const Disk& c) {
-      const double dx = c.x - o.x, dy = c.y - o.y;
-      const double d2 = dx * dx + dy * dy;
-      if (!(d2 > kDegenerateDistance2 * c.r2)) return false;
-      const double d = std::sqrt(d2), s = c.r / d;
-      const double f = d + c.r, f2 = f * f;
-      if (f2 <= worst) return true;
-      if (!in_void(c.x + s * dx, c.y + s * dy, c.index, kNoIndex)) return true;
-      worst = f2;
-      return worst < limit;
-    };
-    if (!far_ok(dp_) || !far_ok(dq_)) return 0;
-    for (const Disk& k : near_) {
-      if (!far_ok(k)) return 0;
-    }
-    return limit - worst;
-  }
-
-  bool square_survives(double x0, double y0, double side) const {
-    const double x1 = x0 + side, y1 = y0 + side;
-    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
-    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
-    bool in_pair = false;
-    for (const Disk* c : {&dp_, &dq_}) {
-      const double dx = std::max({lx0 - c->x, 0.0, c->x - lx1});
-      const double dy = std::max({ly0 - c->y, 0.0, c->y - ly1});
-      in_pair |= dx * dx + dy * dy < c->r2;
-    }
-    if (!in_pair) return false;
-    for (const Disk& k : near_) {
-      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
-      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
-      if (fx * fx + fy * fy < k.r2) return false;  // inside a neighbour's disk
-    }
-    double far2 = 0;
-    for (const Vec& c : hull_) {
-      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
-      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
-      far2 = std::max(far2, dx * dx + dy * dy);
-    }
-    if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
-    // The same with the largest radius over this square only.
-    // Cheaper bounds from the blocks first, often enough.
-    const double loose = field_bound(x0, y0, x1, y1);
-    if (far2 >= loose * loose) return false;
-    if (far2 < field_low(x0, y0, x1, y1) * field_low(x0, y0, x1, y1)) return true;
-    const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
-                      std::min(y1, domain_.height)};
-    const double rmax = field_.radius_range(clamped).max;
-    return far2 < rmax * rmax;
-  }
-
-  void corner_hull() { convex_hull(corners_.points(), hull_, hull_out_); }
-
-  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
-  // o can be within reach of the extreme corners (it must cover them all).
-  bool resample(Vec& found) {
-    return search_corner_box(
-        corners_, origin_, r_max_, rng_, options_.placement, squares_, children_,
-        [this](double x, double y, double side) { return square_survives(x, y, side); },
-        [this](double x, double y) { return judge(x, y); }, found);
-  }
-
+ private:
   // Tries to replace p and q; `candidates`, when given, holds every live disk that can meet
   // D_p or D_q (else they are found by a scan).
   bool try_pair(std::uint32_t p, std::uint32_t q, std::vector<std::uint8_t>& dirty,
@@ -929,58 +803,53 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     DCHECK_NE(p, q);
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
-    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
-    dp_ = {sp.x - origin_.x, sp.y - origin_.y, sp.r, sp.r * sp.r, kNoIndex - 1, 0};
-    dq_ = {sq.x - origin_.x, sq.y - origin_.y, sq.r, sq.r * sq.r, kNoIndex - 2, 0};
-    dom_x0_ = -origin_.x;
-    dom_y0_ = -origin_.y;
-    dom_x1_ = domain_.width - origin_.x;
-    dom_y1_ = domain_.height - origin_.y;
-    tolerance_ = kInsideTolerance * (sp.r + sq.r);
     // o lies in D_p ∪ D_q: the field's largest radius there bounds r(o).
-    r_max_ = field_bound(std::min(sp.x - sp.r, sq.x - sq.r), std::min(sp.y - sp.r, sq.y - sq.r),
-                         std::max(sp.x + sp.r, sq.x + sq.r), std::max(sp.y + sp.r, sq.y + sq.r));
-    corners_.set_reach2(4 * r_max_ * r_max_ * (1 - kCoverMargin));
-    reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
+    const double r_max = judge_.neighbourhood().field_bound(
+        std::min(sp.x - sp.r, sq.x - sq.r), std::min(sp.y - sp.r, sq.y - sq.r),
+        std::max(sp.x + sp.r, sq.x + sq.r), std::max(sp.y + sp.r, sq.y + sq.r));
+    judge_.start(domain_, sp, sq, kInsideTolerance * (sp.r + sq.r), r_max);
+    const Vec origin = judge_.origin();
+    const PairDisk dp = judge_.p(), dq = judge_.q();
     // N: the disks meeting D_p or D_q, slightly enlarged, so that a disk left out is certainly
     // more than r_i (1 + margin) from any o in D_p ∪ D_q.
     const double reach =
         0.5 * std::sqrt((sp.x - sq.x) * (sp.x - sq.x) + (sp.y - sq.y) * (sp.y - sq.y)) +
         std::max(sp.r, sq.r);
+    NearDisks<Disk>& near = judge_.near();
     // Without branches on the (random) outcome: every entry is written, the count advances
     // only for the taken ones.
-    std::size_t n = 0;
     auto take = [&](const Entry& e) {
-      if (n == near_storage_.size()) near_storage_.resize(2 * n + 64);
-      const double x = e.x - origin_.x, y = e.y - origin_.y;
-      const double px = x - dp_.x, py = y - dp_.y, qx = x - dq_.x, qy = y - dq_.y;
+      const double x = e.x - origin.x, y = e.y - origin.y;
+      const double px = x - dp.x, py = y - dp.y, qx = x - dq.x, qy = y - dq.y;
       const double rp = (e.r + sp.r) * (1 + kBlockReach), rq = (e.r + sq.r) * (1 + kBlockReach);
-      near_storage_[n] = {x, y, e.r, e.r * e.r, e.index, 0};
-      n += ((px * px + py * py < rp * rp) | (qx * qx + qy * qy < rq * rq)) & (e.index != p) &
-           (e.index != q);
+      near.offer({x, y, e.r, e.r * e.r, e.index, 0},
+                 ((px * px + py * py < rp * rp) | (qx * qx + qy * qy < rq * rq)) & (e.index != p) &
+                     (e.index != q));
     };
-    if (candidates) {
-      for (const Entry& e : *candidates) take(e);
-    } else {
-      scan(origin_.x, origin_.y, reach, take);
-    }
-    near_ = std::span<Disk>(near_storage_.data(), n);
-    corners_.clear();
-    if (!find_corners() || corners_.empty()) return false;
-    corner_hull();
+    do {  // again with room for twice as many when N overflowed
+      if (near.overflow()) near.reserve(2 * near.capacity());
+      near.clear();
+      if (candidates) {
+        for (const Entry& e : *candidates) take(e);
+      } else {
+        scan(origin.x, origin.y, reach, take);
+      }
+    } while (near.overflow());
+    if (!judge_.find_corners() || judge_.corners().empty()) return false;
+    judge_.corner_hull();
     Vec o{};
-    if (!resample(o)) return false;
+    if (!judge_.resample(rng_, options_.placement, o)) return false;
     erase(p);
     erase(q);
     alive_[p] = alive_[q] = 0;
-    for (const Disk& k : near_) dirty[k.index] = 1;
+    for (const Disk& k : near) dirty[k.index] = 1;
     DCHECK(domain_.contains(o.x, o.y));
     const double r = field_.radius(o.x, o.y);
     const std::uint32_t index = add_sample({o.x, o.y, r}, dirty);
     insert(index);
     // A centre the new disk covers may have become redundant.
-    for (const Disk& k : near_) {
-      const double dx = k.x + origin_.x - o.x, dy = k.y + origin_.y - o.y;
+    for (const Disk& k : near) {
+      const double dx = k.x + origin.x - o.x, dy = k.y + origin.y - o.y;
       if (dx * dx + dy * dy < r * r && alive_[k.index] && redundant(k.index, cell_)) drop(k.index);
     }
     return true;
@@ -1020,40 +889,9 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   std::vector<std::uint32_t> visit_, partners_;
   std::vector<Entry> cands_;
 
-  // An upper bound of the field's radius over the box (global coordinates).
-  double field_bound(double x0, double y0, double x1, double y1) const {
-    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
-    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
-    double r = 0;
-    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::max(r, field_max_[cy * columns_ + cx]);
-    }
-    return r;
-  }
-
-  // A lower bound of the field's radius over the box ∩ domain (global coordinates).
-  double field_low(double x0, double y0, double x1, double y1) const {
-    const std::size_t cx0 = column_of(x0), cx1 = column_of(x1);
-    const std::size_t cy0 = row_of(y0), cy1 = row_of(y1);
-    double r = std::numeric_limits<double>::infinity();
-    for (std::size_t cy = cy0; cy <= cy1; ++cy) {
-      for (std::size_t cx = cx0; cx <= cx1; ++cx) r = std::min(r, field_min_[cy * columns_ + cx]);
-    }
-    return r;
-  }
-
   // Scratch.
   CellScratch cell_;
-  Vec origin_;
-  Disk dp_{}, dq_{};
-  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
-  double r_max_ = 0, reach_limit_ = 0;
-  std::vector<Disk> near_storage_;
-  std::span<Disk> near_;  // N, in near_storage_
-  std::vector<std::pair<double, std::uint32_t>> ring_;
-  std::vector<Vec> hull_, hull_out_;
-  CornerSet corners_;
-  std::vector<Square> squares_, children_;
+  PairJudge<BlockNeighbourhood> judge_;
 };
 
 }  // namespace
@@ -1063,7 +901,7 @@ bool sift_on_blocks(std::span<const Sample> samples, const SizingField& field,
   VarSifter blocks(samples, field, options);
   if (!blocks.build()) return false;
   out = blocks.run(stats);
-  stats.method = SiftMethod::blocks;
+  blocks.describe(stats);
   return true;
 }
 

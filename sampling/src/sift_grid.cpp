@@ -19,6 +19,7 @@
 #include "sift_common.hpp"
 #include "sift_corners.hpp"
 #include "sift_geometry.hpp"
+#include "sift_judge.hpp"
 #include "sift_passes.hpp"
 #include "sift_private_corners.hpp"
 #include "sift_search.hpp"
@@ -73,6 +74,134 @@ class SampleStore {
   detail::HugeVector<Sample> added_;
 };
 
+// The grid's neighbourhood for the shared judge (sift_judge.hpp): one constant radius, N's
+// disks identified by their cells, and vector loops over N and the corners (find_corners_all
+// fills them) for judge() and square_survives().
+struct GridNeighbourhood {
+  struct Disk {  // relative to the pair's midpoint
+    double x, y;
+    std::uint32_t index;  // its cell, which identifies it
+    float angle;
+  };
+  static constexpr bool kEndsFirstFound = true;  // N is in cell order (see try_pair)
+#if defined(__SSE2__)
+  static constexpr bool kVectorLoops = true;
+#else
+  static constexpr bool kVectorLoops = false;  // then the judge's own loops, over the hull
+#endif
+  static constexpr std::size_t kFixedDisks = 12;    // |N| <= 12: 99.9%
+  static constexpr std::size_t kFixedCorners = 16;  // 94% of voids
+
+  double r_ = 1, r2_ = 1;
+  bool soa = false;  // whether fx, fy hold N and kx, ky the corners (the vector loops)
+  std::vector<double> fx = std::vector<double>(68), fy = std::vector<double>(68);
+  std::vector<double> kx, ky;  // the corners in columns (corners_soa)
+  std::size_t corner_count = 0;
+
+  double r(const Disk&) const {
+    return r_;
+  }
+  double r2(const Disk&) const {
+    return r2_;
+  }
+  double radius_at(double, double) const {
+    return r_;
+  }
+  bool square_reaches(double, double, double, double, double) const {
+    return true;
+  }
+  bool crossings(double ax, double ay, double, double, double bx, double by, double, double,
+                 Vec (&x)[2]) const {
+    const double ex = bx - ax, ey = by - ay;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 >= 4 * r2_ || d2 == 0) return false;
+    equal_crossings(ax, ay, ex, ey, d2, r2_, x[0].x, x[0].y, x[1].x, x[1].y);
+    return true;
+  }
+
+  // `corners` into kx, ky, padded with copies of p (the last but one) to an even count and to
+  // kFixedCorners: a corner twice changes no test.
+  void corners_soa(const CornerSet& corners, const Vec& p) {
+    const std::size_t count = corners.size();
+    const std::size_t padded = std::max<std::size_t>(kFixedCorners, (count + 1) / 2 * 2);
+    if (kx.size() < padded) {
+      kx.resize(padded);
+      ky.resize(padded);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      kx[i] = corners[i].x;
+      ky[i] = corners[i].y;
+    }
+    for (std::size_t i = count; i < padded; ++i) {
+      kx[i] = p.x;
+      ky[i] = p.y;
+    }
+    corner_count = count;
+  }
+
+  bool vectorized() const {
+    return kVectorLoops && soa;
+  }
+#if defined(__SSE2__)
+  // Whether o is clear of the n disks of N, with the farthest corner in worst (PairJudge).
+  bool vector_judge(const Vec& o, std::size_t n, double& worst) const {
+    // Without a branch per disk or corner (the outcomes are random); o fails if it is in
+    // a disk of N or too far from a corner, in any order.
+    const double apart = r2_ * (1 + kConflictMargin);
+    const __m128d vx = _mm_set1_pd(o.x), vy = _mm_set1_pd(o.y);
+    std::uint64_t inside = 0;
+    for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
+      const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(fx.data() + i));
+      const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(fy.data() + i));
+      const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+      inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(d2, _mm_set1_pd(apart)))) << i;
+    });
+    // (Past n, fx holds p's and q's centres, far points, then those of earlier pairs: not
+    // disks of N.)
+    if ((inside & ((std::uint64_t(1) << n) - 1)) != 0) return false;
+    // The farthest corner (a max is exact: in any order, the same value).
+    __m128d far = _mm_setzero_pd();
+    for_each_step<2, kFixedCorners>(corner_count, [&](std::size_t i) {
+      const __m128d dx = _mm_sub_pd(_mm_loadu_pd(kx.data() + i), vx);
+      const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ky.data() + i), vy);
+      far = _mm_max_pd(far, _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
+    });
+    worst = std::max(_mm_cvtsd_f64(far), _mm_cvtsd_f64(_mm_unpackhi_pd(far, far)));
+    return true;
+  }
+  // Whether the square [lx0, lx1] x [ly0, ly1] (relative) is within r of every corner and
+  // inside none of the n disks of N.
+  bool vector_square(double lx0, double ly0, double lx1, double ly1, std::size_t n) const {
+    // The same tests without a branch per corner or disk (the outcomes are random). Only
+    // dx * dx counts, so a max giving a -0 for a 0 changes nothing.
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d sign = _mm_set1_pd(-0.0);
+    const __m128d vx0 = _mm_set1_pd(lx0), vx1 = _mm_set1_pd(lx1);
+    const __m128d vy0 = _mm_set1_pd(ly0), vy1 = _mm_set1_pd(ly1), r2 = _mm_set1_pd(r2_);
+    __m128d failing = zero;
+    for_each_step<2, kFixedCorners>(corner_count, [&](std::size_t i) {
+      const __m128d cx = _mm_loadu_pd(kx.data() + i), cy = _mm_loadu_pd(ky.data() + i);
+      __m128d dx = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vx0, cx), zero), _mm_sub_pd(cx, vx1));
+      __m128d dy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vy0, cy), zero), _mm_sub_pd(cy, vy1));
+      failing =
+          _mm_or_pd(failing, _mm_cmpge_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), r2));
+    });
+    const bool fail = _mm_movemask_pd(failing) != 0;
+    std::uint64_t inside = 0;
+    for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
+      const __m128d kx2 = _mm_loadu_pd(fx.data() + i), ky2 = _mm_loadu_pd(fy.data() + i);
+      const __m128d fx2 = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vx0, kx2)),
+                                     _mm_andnot_pd(sign, _mm_sub_pd(vx1, kx2)));
+      const __m128d fy2 = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vy0, ky2)),
+                                     _mm_andnot_pd(sign, _mm_sub_pd(vy1, ky2)));
+      const __m128d f2 = _mm_add_pd(_mm_mul_pd(fx2, fx2), _mm_mul_pd(fy2, fy2));
+      inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(f2, r2))) << i;
+    });
+    return !fail && (inside & ((std::uint64_t(1) << n) - 1)) == 0;
+  }
+#endif
+};
+
 class GridSifter : CellIndex {  // CellIndex: the grid
  public:
   GridSifter(std::span<const Sample> samples, double r, Domain domain, const SiftOptions& options)
@@ -83,7 +212,8 @@ class GridSifter : CellIndex {  // CellIndex: the grid
         r2_(r * r),
         samples_(samples) {
     reach2_ = 4 * r2_ * (1 - kCoverMargin);
-    corners_.set_reach2(reach2_);
+    judge_.neighbourhood().r_ = r;
+    judge_.neighbourhood().r2_ = r2_;
     // Slightly enlarged, so that a disk left out of N is certainly more than r(1 + margin)
     // from any o inside D_p ∪ D_q.
     gather2_ = 4 * r2_ * (1 + kPairGather);
@@ -96,7 +226,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     // The most cells a scan can meet: 6 r (1 + 1e-6) wide for a pair, 4 r for partners.
     const std::size_t pair_side = static_cast<std::size_t>(kPairCells * r * inv_side_) + 3;
     const std::size_t partner_side = static_cast<std::size_t>(kPartnerCells * r * inv_side_) + 3;
-    near_storage_.resize(pair_side * pair_side);
+    judge_.near().reserve(pair_side * pair_side);
     partner_storage_.resize(2 * partner_side * partner_side);
     for (Neighbours* nb : {&nb_u_, &nb_v_}) {
       nb->x.resize(partner_side * partner_side);
@@ -110,9 +240,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     pair_j_.resize(pair_i_.size());
     cand_x_.resize(2 * pair_i_.size());
     cand_y_.resize(2 * pair_i_.size());
-    fx_.resize(68);
     key_.resize(64);
-    fy_.resize(68);
     pa_.resize(64 * 64);
     pb_.resize(64 * 64);
     cand_skip_.resize(2 * 64 * 64);
@@ -169,6 +297,8 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     stats.corner_cache_hits = cache_.hits();
     stats.neighbour_list_lookups = cache_.list_lookups();
     stats.neighbour_list_hits = cache_.list_hits();
+    stats.near_list_gathers = judge_.near().gathers();
+    stats.near_list_overflows = judge_.near().overflows();
   }
 
   std::vector<Sample> run(SiftStats& stats) {
@@ -238,11 +368,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     std::uint8_t dirty = 0;          // to be visited in this pass
     std::uint8_t next_dirty = 0;     // ... in the next one
   };
-  struct Disk {  // relative to the pair's midpoint
-    double x, y;
-    std::uint32_t index;  // its cell, which identifies it
-    float angle;
-  };
+  using Disk = GridNeighbourhood::Disk;
 
   // The sweep's cells in bit sets (dirty_bits_: Slot::dirty may be set, next_bits_:
   // Slot::next_dirty may be), a word per 64 rows of a strip's column, in sweep order.
@@ -830,152 +956,8 @@ class GridSifter : CellIndex {  // CellIndex: the grid
 
   // --- one pair --------------------------------------------------------------------------------
 
-  // Whether x (relative to the midpoint) may lie in the closed void: in the domain, in the
-  // closed D_p ∪ D_q and not strictly inside a disk of N other than skip_a, skip_b. Tolerant
-  // both ways, so that a point near a border counts as in the void: a corner too many only
-  // over-constrains o.
-  // `start`: the disk of N to test first (then on around N), where one covering x is likelier.
-  bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b,
-               std::size_t start = 0) const {
-    if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
-        y > dom_y1_ + tolerance_) {
-      return false;
-    }
-    const double outer = r2_ * (1 + kInsideTolerance);
-    const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;  // q = -p
-    // One branch per test (`&`, not `&&`): the outcomes are random.
-    if ((px * px + py * py > outer) & (qx * qx + qy * qy > outer)) return false;
-    const double inner = r2_ * (1 - kInsideTolerance);
-    auto covers = [&](const Disk& k) {
-      const double dx = x - k.x, dy = y - k.y;
-      return (dx * dx + dy * dy < inner) & (k.index != skip_a) & (k.index != skip_b);
-    };
-    const std::size_t n = near_.size();
-    if (start >= n) start = 0;
-    for (std::size_t i = start; i < n; ++i) {
-      if (covers(near_[i])) return false;
-    }
-    for (std::size_t i = 0; i < start; ++i) {
-      if (covers(near_[i])) return false;
-    }
-    return true;
-  }
-
-  // See GridSifter's add_corner twin in Sifter: false when two points of the void are too far
-  // apart for one disk; p's and q's centres are in the void too and checked against.
-  bool add_corner(double x, double y) {
-    if (corners_.apart(p_, x, y) || corners_.apart(Vec{-p_.x, -p_.y}, x, y)) return false;
-    return corners_.add(x, y);
-  }
-
-  // The crossings of two circles of radius r centred at a and b that lie in the void.
-  bool add_crossings(const Vec& a, const Vec& b, std::uint32_t ia, std::uint32_t ib,
-                     std::size_t start = 0) {
-    const double ex = b.x - a.x, ey = b.y - a.y;
-    const double d2 = ex * ex + ey * ey;
-    if (d2 >= 4 * r2_ || d2 == 0) return true;
-    const double h = std::sqrt(std::max(0.0, r2_ / d2 - 0.25));  // half chord / d
-    const double mx = a.x + 0.5 * ex, my = a.y + 0.5 * ey;
-    if (in_void(mx - h * ey, my + h * ex, ia, ib, start) && !add_corner(mx - h * ey, my + h * ex)) {
-      return false;
-    }
-    if (in_void(mx + h * ey, my - h * ex, ia, ib, start) && !add_corner(mx + h * ey, my - h * ex)) {
-      return false;
-    }
-    return true;
-  }
-
-  // The crossings of circle c with the rectangle's sides, and the rectangle's corners, that
-  // lie in the void.
-  bool add_border_corners() {
-    const Circle pair[2] = {Circle{p_.x, p_.y, r2_, kNoIndex}, Circle{-p_.x, -p_.y, r2_, kNoIndex}};
-    return sift_detail::add_border_corners(
-        dom_x0_, dom_y0_, dom_x1_, dom_y1_,
-        [this](double x, double y, std::uint32_t index) { return in_void(x, y, index, kNoIndex); },
-        [this](double x, double y) { return add_corner(x, y); }, pair, near_,
-        [this](const Disk&) { return r2_; });
-  }
-
-  // The pseudo-angle of every disk of N about the midpoint, from the axis through p and q, and
-  // the disks at both ends of that order and on both sides of angle 2 (n where there is none).
-  struct AxisEnds {
-    std::size_t first, last, below_pi, above_pi;
-  };
-  AxisEnds angles_about_axis() {
-    const std::size_t n = near_.size();
-    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
-    const double ux = p_.x / len, uy = p_.y / len;
-    std::size_t first = 0, last = 0, below_pi = n, above_pi = n;
-    for (std::size_t i = 0; i < n; ++i) {
-      Disk& k = near_[i];
-      k.angle = static_cast<float>(diamond_angle(k.x * ux + k.y * uy, k.x * -uy + k.y * ux));
-      if (k.angle < near_[first].angle) first = i;
-      if (k.angle > near_[last].angle) last = i;
-      if (k.angle < 2 && (below_pi == n || k.angle > near_[below_pi].angle)) below_pi = i;
-      if (k.angle >= 2 && (above_pi == n || k.angle < near_[above_pi].angle)) above_pi = i;
-    }
-    return {first, last, below_pi, above_pi};
-  }
-
-  // Every corner of the void (see above); false as soon as two are too far apart. First the
-  // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
-  // void's far ends, where about 9 in 10 pairs are rejected), then everything else.
-  bool find_corners() {
-    const std::size_t n = near_.size();
-    // The pairs of angular neighbours across the axis, at both ends, before any sorting: they
-    // reject about 6 in 10 pairs.
-    const auto [first, last, below_pi, above_pi] = angles_about_axis();
-    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
-    std::uint32_t done[2][2] = {{kNoIndex, kNoIndex}, {kNoIndex, kNoIndex}};
-    if (n >= 2) {
-      done[0][0] = near_[last].index;
-      done[0][1] = near_[first].index;
-      if (!add_crossings({near_[last].x, near_[last].y}, {near_[first].x, near_[first].y},
-                         near_[last].index, near_[first].index)) {
-        return false;
-      }
-    }
-    if (below_pi != n && above_pi != n && n >= 3) {
-      done[1][0] = near_[below_pi].index;
-      done[1][1] = near_[above_pi].index;
-      if (!add_crossings({near_[below_pi].x, near_[below_pi].y},
-                         {near_[above_pi].x, near_[above_pi].y}, near_[below_pi].index,
-                         near_[above_pi].index)) {
-        return false;
-      }
-    }
-    std::sort(near_.begin(), near_.end(), [](const Disk& a, const Disk& b) {
-      return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
-    });
-    if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t i) {
-          return add_crossings({a.x, a.y}, {b.x, b.y}, a.index, b.index, i);
-        })) {
-      return false;
-    }
-    const Vec q{-p_.x, -p_.y};
-    if (!add_crossings(p_, q, kNoIndex, kNoIndex)) return false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Disk& k = near_[i];
-      if (!add_crossings(p_, {k.x, k.y}, k.index, kNoIndex, i) ||
-          !add_crossings(q, {k.x, k.y}, k.index, kNoIndex, i)) {
-        return false;
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 2; j < n; ++j) {
-        if (i == 0 && j + 1 == n) continue;  // angular neighbours: done
-        if (!add_crossings({near_[i].x, near_[i].y}, {near_[j].x, near_[j].y}, near_[i].index,
-                           near_[j].index, i + 1)) {
-          return false;
-        }
-      }
-    }
-    const double extent = len + r_ + tolerance_;
-    if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
-      if (!add_border_corners()) return false;
-    }
-    return true;
-  }
+  // The pair is judged by judge_ (sift_judge.hpp); what is the grid's own is how N is found
+  // (try_pair) and find_corners_all, the vector form of PairJudge::find_corners.
 
   // find_corners' corners, the same set of them, without its early rejections (few pairs get
   // here that the corners reject: the private corners rejected them). The same crossings are
@@ -984,23 +966,26 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   // does not depend on the order they are tried in, and neither do the convex hull, the box or
   // the judge that use them.
   bool find_corners_all() {
-    const std::size_t n = near_.size();
-    soa_ = n + 2 <= 64;
-    if (!soa_) return find_corners();  // the coverage masks below have 64 bits
+    NearDisks<Disk>& near = judge_.near();
+    GridNeighbourhood& nb = judge_.neighbourhood();
+    CornerSet& corners_found = judge_.corners();
+    const Vec p0{judge_.p().x, judge_.p().y};  // q is at -p0
+    const std::size_t n = near.size();
+    nb.soa = n + 2 <= 64;
+    if (!nb.soa) return judge_.find_corners();  // the coverage masks below have 64 bits
     // find_corners' angular order, and its first pairs, picked before its sort.
-    const auto [first, last, below_pi, above_pi] = angles_about_axis();
-    const double len = std::sqrt(p_.x * p_.x + p_.y * p_.y);
+    const auto [first, last, below_pi, above_pi] = judge_.axis_ends();
     // The circles: N's (0 to n - 1), p's (n) and q's (n + 1), and a far point after them.
-    double* X = fx_.data();
-    double* Y = fy_.data();
+    double* X = nb.fx.data();
+    double* Y = nb.fy.data();
     for (std::size_t i = 0; i < n; ++i) {
-      X[i] = near_[i].x;
-      Y[i] = near_[i].y;
+      X[i] = near[i].x;
+      Y[i] = near[i].y;
     }
-    X[n] = p_.x;
-    Y[n] = p_.y;
-    X[n + 1] = -p_.x;
-    Y[n + 1] = -p_.y;
+    X[n] = p0.x;
+    Y[n] = p0.y;
+    X[n + 1] = -p0.x;
+    Y[n + 1] = -p0.y;
     X[n + 2] = Y[n + 2] = 1e100;
     X[n + 3] = Y[n + 3] = 1e100;
     // The ordered pairs of circles find_corners crosses: every two of N in sorted order (the
@@ -1012,7 +997,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     std::uint64_t* key = key_.data();
     for (std::size_t i = 0; i < n; ++i) {
       key[i] =
-          std::uint64_t(std::bit_cast<std::uint32_t>(near_[i].angle + 0.0f)) << 32 | near_[i].index;
+          std::uint64_t(std::bit_cast<std::uint32_t>(near[i].angle + 0.0f)) << 32 | near[i].index;
     }
     std::size_t s0 = 0, s1 = 0;  // the first and last in sorted order
     for (std::size_t i = 1; i < n; ++i) {
@@ -1084,10 +1069,11 @@ class GridSifter : CellIndex {  // CellIndex: the grid
       emit(c.x1[0], c.y1[0], a, b);
     }
     // ... in the domain and D_p ∪ D_q (in_void's first tests) ...
-    const double bx0 = dom_x0_ - tolerance_, bx1 = dom_x1_ + tolerance_;
-    const double by0 = dom_y0_ - tolerance_, by1 = dom_y1_ + tolerance_;
+    const double tolerance = judge_.tolerance();
+    const double bx0 = judge_.dom_x0() - tolerance, bx1 = judge_.dom_x1() + tolerance;
+    const double by0 = judge_.dom_y0() - tolerance, by1 = judge_.dom_y1() + tolerance;
     const double outer = r2_ * (1 + kInsideTolerance);
-    const double pxc = p_.x, pyc = p_.y;
+    const double pxc = p0.x, pyc = p0.y;
     std::size_t kept = 0;
     for (std::size_t c = 0; c < cands; ++c) {
       const double x = cx[c], y = cy[c];
@@ -1131,174 +1117,17 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     }
     // Whether two of them, or one and p's or q's centre, are too far apart (add_corner's
     // test, for every pair at once: p and q follow the corners, and p again as padding).
-    cx[corners] = cx[corners + 2] = p_.x;
-    cy[corners] = cy[corners + 2] = p_.y;
-    cx[corners + 1] = -p_.x;
-    cy[corners + 1] = -p_.y;
+    cx[corners] = cx[corners + 2] = p0.x;
+    cy[corners] = cy[corners + 2] = p0.y;
+    cx[corners + 1] = -p0.x;
+    cy[corners + 1] = -p0.y;
     if (pairs_apart(cx, cy, corners, reach2_)) return false;
-    for (std::size_t c = 0; c < corners; ++c) corners_.push(cx[c], cy[c]);
-    const double extent = len + r_ + tolerance_;
-    if (-extent < dom_x0_ || extent > dom_x1_ || -extent < dom_y0_ || extent > dom_y1_) {
-      if (!add_border_corners()) return false;
-    }
-    return true;
-  }
-
-  // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
-  double judge(double ox, double oy) {
-    if (!domain_.contains(ox, oy)) return 0;
-    const Vec o{ox - origin_.x, oy - origin_.y};
-    {
-      const double px = o.x - p_.x, py = o.y - p_.y, qx = o.x + p_.x, qy = o.y + p_.y;
-      if (px * px + py * py >= r2_ && qx * qx + qy * qy >= r2_) return 0;
-    }
-    const double limit = r2_ * (1 - kCoverMargin);
-    const double apart = r2_ * (1 + kConflictMargin);
-    double worst = 0;
-#if defined(__SSE2__)
-    if (soa_) {
-      // Without a branch per disk or corner (the outcomes are random); o fails if it is in
-      // a disk of N or too far from a corner, in any order.
-      const __m128d vx = _mm_set1_pd(o.x), vy = _mm_set1_pd(o.y);
-      std::uint64_t inside = 0;
-      const std::size_t n = near_.size();
-      for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
-        const __m128d dx = _mm_sub_pd(vx, _mm_loadu_pd(fx_.data() + i));
-        const __m128d dy = _mm_sub_pd(vy, _mm_loadu_pd(fy_.data() + i));
-        const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-        inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(d2, _mm_set1_pd(apart)))) << i;
-      });
-      // (Past n, fx_ holds p's and q's centres, far points, then those of earlier pairs: not
-      // disks of N.)
-      if ((inside & ((std::uint64_t(1) << n) - 1)) != 0) return 0;
-      // The farthest corner (a max is exact: in any order, the same value).
-      __m128d far = _mm_setzero_pd();
-      for_each_step<2, kFixedCorners>(corner_count_, [&](std::size_t i) {
-        const __m128d dx = _mm_sub_pd(_mm_loadu_pd(kx_.data() + i), vx);
-        const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ky_.data() + i), vy);
-        far = _mm_max_pd(far, _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
-      });
-      worst = std::max(_mm_cvtsd_f64(far), _mm_cvtsd_f64(_mm_unpackhi_pd(far, far)));
-      if (worst >= limit) return 0;
-    } else
-#endif
-    {
-      // The hull's corners (some of corners_) first: a failing o fails on one of them.
-      for (const Vec& c : hull_) {
-        const double dx = c.x - o.x, dy = c.y - o.y;
-        if (dx * dx + dy * dy >= limit) return 0;
-      }
-      for (const Disk& k : near_) {
-        const double dx = o.x - k.x, dy = o.y - k.y;
-        if (dx * dx + dy * dy < apart) return 0;
-      }
-      for (const Vec& c : corners_.points()) {
-        const double dx = c.x - o.x, dy = c.y - o.y;
-        worst = std::max(worst, dx * dx + dy * dy);
-        if (worst >= limit) return 0;
-      }
-    }
-    // The farthest point of each circle from o is more than r away: none may be in the void.
-    auto far_in_void = [&](double cx, double cy, std::uint32_t index, std::size_t start) {
-      const double dx = cx - o.x, dy = cy - o.y;
-      const double d2 = dx * dx + dy * dy;
-      if (!(d2 > kDegenerateDistance2 * r2_)) return true;
-      const double s = r_ / std::sqrt(d2);
-      return in_void(cx + s * dx, cy + s * dy, index, kNoIndex, start);
-    };
-    if (far_in_void(p_.x, p_.y, kNoIndex, 0) || far_in_void(-p_.x, -p_.y, kNoIndex, 0)) return 0;
-    for (std::size_t i = 0; i < near_.size(); ++i) {
-      if (far_in_void(near_[i].x, near_[i].y, near_[i].index, i)) return 0;
-    }
-    return limit - worst;
-  }
-
-  bool square_survives(double x0, double y0, double side) const {
-    const double x1 = x0 + side, y1 = y0 + side;
-    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
-    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
-#if defined(__SSE2__)
-    if (soa_) {
-      // The same tests without a branch per corner or disk (the outcomes are random), over
-      // every corner rather than the hull's: the points less than r from the square form a
-      // convex set, so it holds the corners exactly when it holds their hull's, and building
-      // the hull (a sort of a dozen points, its comparisons unpredictable) cost more than
-      // testing the others. Only dx * dx counts, so a max giving a -0 for a 0 changes nothing.
-      const __m128d zero = _mm_setzero_pd();
-      const __m128d sign = _mm_set1_pd(-0.0);
-      const __m128d vx0 = _mm_set1_pd(lx0), vx1 = _mm_set1_pd(lx1);
-      const __m128d vy0 = _mm_set1_pd(ly0), vy1 = _mm_set1_pd(ly1), r2 = _mm_set1_pd(r2_);
-      __m128d failing = zero;
-      for_each_step<2, kFixedCorners>(corner_count_, [&](std::size_t i) {
-        const __m128d cx = _mm_loadu_pd(kx_.data() + i), cy = _mm_loadu_pd(ky_.data() + i);
-        __m128d dx = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vx0, cx), zero), _mm_sub_pd(cx, vx1));
-        __m128d dy = _mm_max_pd(_mm_max_pd(_mm_sub_pd(vy0, cy), zero), _mm_sub_pd(cy, vy1));
-        failing = _mm_or_pd(failing,
-                            _mm_cmpge_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), r2));
-      });
-      const bool fail = _mm_movemask_pd(failing) != 0;
-      const std::size_t n = near_.size();
-      std::uint64_t inside = 0;
-      for_each_step<2, kFixedDisks>(n, [&](std::size_t i) {
-        const __m128d kx = _mm_loadu_pd(fx_.data() + i), ky = _mm_loadu_pd(fy_.data() + i);
-        const __m128d fx = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vx0, kx)),
-                                      _mm_andnot_pd(sign, _mm_sub_pd(vx1, kx)));
-        const __m128d fy = _mm_max_pd(_mm_andnot_pd(sign, _mm_sub_pd(vy0, ky)),
-                                      _mm_andnot_pd(sign, _mm_sub_pd(vy1, ky)));
-        const __m128d f2 = _mm_add_pd(_mm_mul_pd(fx, fx), _mm_mul_pd(fy, fy));
-        inside |= std::uint64_t(_mm_movemask_pd(_mm_cmplt_pd(f2, r2))) << i;
-      });
-      return !fail && (inside & ((std::uint64_t(1) << n) - 1)) == 0;
-    }
-#endif
-    for (const Vec& c : hull_) {
-      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
-      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
-      if (dx * dx + dy * dy >= r2_) return false;  // no disk from here reaches this corner
-    }
-    for (const Disk& k : near_) {
-      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
-      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
-      if (fx * fx + fy * fy < r2_) return false;  // inside a neighbour's disk
-    }
-    return true;
-  }
-
-  static constexpr std::size_t kFixedDisks = 12;    // |N| <= 12: 99.9%
-  static constexpr std::size_t kFixedCorners = 16;  // 94% of voids
-
-  // corners_ into kx_, ky_, padded with copies of p (the last but one) to an even count and to
-  // kFixedCorners: a corner twice changes no test.
-  void corners_soa() {
-    const std::size_t count = corners_.size();
-    const std::size_t padded = std::max<std::size_t>(kFixedCorners, (count + 1) / 2 * 2);
-    if (kx_.size() < padded) {
-      kx_.resize(padded);
-      ky_.resize(padded);
-    }
-    for (std::size_t i = 0; i < count; ++i) {
-      kx_[i] = corners_[i].x;
-      ky_[i] = corners_[i].y;
-    }
-    for (std::size_t i = count; i < padded; ++i) {
-      kx_[i] = p_.x;
-      ky_[i] = p_.y;
-    }
-    corner_count_ = count;
-  }
-
-  // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
-  void corner_hull() {
-    convex_hull(corners_.points(), hull_, hull_out_);
-  }
-
-  // Flat-quadtree search for o inside the corners' box, as in Sifter::resample, cut to where
-  // o can be within reach of the extreme corners (it must cover them all).
-  bool resample(Vec& found) {
-    return search_corner_box(
-        corners_, origin_, r_, rng_, options_.placement, squares_, children_,
-        [this](double x, double y, double side) { return square_survives(x, y, side); },
-        [this](double x, double y) { return judge(x, y); }, found);
+    for (std::size_t c = 0; c < corners; ++c) corners_found.push(cx[c], cy[c]);
+    // The centres are in the void (try_pair checked the conflicts): corners too, which the
+    // border's are tested against.
+    corners_found.push(p0.x, p0.y);
+    corners_found.push(-p0.x, -p0.y);
+    return !judge_.reaches_border() || judge_.add_border_corners();
   }
 
   // `list_p`, `list_q`: when given, the cells of p's and of q's neighbours within
@@ -1308,28 +1137,23 @@ class GridSifter : CellIndex {  // CellIndex: the grid
                    std::size_t count_q = 0) {
     const std::uint32_t p = sp.index, q = sq.index;
     const std::size_t cell_p = cell_of(sp.x, sp.y), cell_q = cell_of(sq.x, sq.y);
-    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
-    p_ = {sp.x - origin_.x, sp.y - origin_.y};  // q is at -p_
-    dom_x0_ = -origin_.x;
-    dom_y0_ = -origin_.y;
-    dom_x1_ = domain_.width - origin_.x;
-    dom_y1_ = domain_.height - origin_.y;
-    tolerance_ = kInsideTolerance * r_;
+    const Vec origin{0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
+    const Vec p0{sp.x - origin.x, sp.y - origin.y};  // q is at -p0
+    judge_.start_symmetric(domain_, origin, p0, r_, kInsideTolerance * r_);
     // N, and a conflict check of p and q on the way (the void argument needs their centres
     // uncovered).
     // Branch-free: about a third of the cells are occupied, at random.
     bool conflict = false;
     {
-      Disk* out = near_storage_.data();
-      std::size_t n = 0;
+      NearDisks<Disk>& near = judge_.near();
+      near.clear();
       const auto visit = [&](std::size_t cell) {
         const Slot& s = grid_[cell];
-        const double x = s.x - origin_.x, y = s.y - origin_.y;
-        const double px = x - p_.x, py = y - p_.y, qx = x + p_.x, qy = y + p_.y;
+        const double x = s.x - origin.x, y = s.y - origin.y;
+        const double px = x - p0.x, py = y - p0.y, qx = x + p0.x, qy = y + p0.y;
         const double dp = px * px + py * py, dq = qx * qx + qy * qy;
         const bool take = ((dp < gather2_) | (dq < gather2_)) & (cell != cell_p) & (cell != cell_q);
-        out[n] = {x, y, static_cast<std::uint32_t>(cell), 0};
-        n += take;
+        near.offer({x, y, static_cast<std::uint32_t>(cell), 0}, take);
         conflict |= take & ((dp < r2_) | (dq < r2_));
       };
       // From p's and q's neighbours: every disk of N is one (pc_reach2_ exceeds gather2_ by
@@ -1383,22 +1207,20 @@ class GridSifter : CellIndex {  // CellIndex: the grid
           for (std::size_t cx = cx0; cx <= cx1; ++cx) visit(cy * columns_ + cx);
         }
       }
-      near_ = std::span<Disk>(out, n);
+      // Sized for every cell a scan can meet: N always fits.
+      DCHECK(!near.overflow());
     }
     if (conflict) return Outcome::kept;
-    corners_.clear();
-    // The centres are in the void: the corners' box holds them too.
-    for (const Vec& c : {p_, Vec{-p_.x, -p_.y}}) corners_.extend_box(c.x, c.y);
     if (!find_corners_all()) return Outcome::kept;
-    corners_.push(p_.x, p_.y);
-    corners_.push(-p_.x, -p_.y);
-    if (soa_) {
-      corners_soa();  // judge and square_survives' vector loops test all corners
+    GridNeighbourhood& nb = judge_.neighbourhood();
+    if (nb.vectorized()) {
+      // judge and square_survives' vector loops test all corners.
+      nb.corners_soa(judge_.corners(), p0);
     } else {
-      corner_hull();
+      judge_.corner_hull();
     }
     Vec o{};
-    if (!resample(o)) return Outcome::kept;
+    if (!judge_.resample(rng_, options_.placement, o)) return Outcome::kept;
     // The new point's cell is empty once p and q are gone (o is more than r from the others).
     const std::size_t cell = cell_of(o.x, o.y);
     DCHECK(domain_.contains(o.x, o.y));
@@ -1408,7 +1230,7 @@ class GridSifter : CellIndex {  // CellIndex: the grid
     grid_[cell_p] = Slot{};
     grid_[cell_q] = Slot{};
     alive_[p] = alive_[q] = 0;
-    for (const Disk& k : near_) {
+    for (const Disk& k : judge_.near()) {
       Slot& s = grid_[k.index];
       if (!s.next_dirty) mark(next_bits_, k.index);
       s.next_dirty = 1;
@@ -1456,21 +1278,9 @@ class GridSifter : CellIndex {  // CellIndex: the grid
   PassProgress progress_{options_.progress};
 
   // Scratch of one pair.
-  Vec origin_, p_;
-  double dom_x0_ = 0, dom_y0_ = 0, dom_x1_ = 0, dom_y1_ = 0, tolerance_ = 0;
-  std::vector<Disk> near_storage_;
-  bool soa_ = false;  // whether fx_, fy_ hold N (the vector loops of judge and square_survives)
-  std::vector<double> fx_, fy_;                 // find_corners_all: the circles
-  std::vector<std::uint8_t> pa_, pb_;           // ... the pairs of them
+  PairJudge<GridNeighbourhood> judge_;
+  std::vector<std::uint8_t> pa_, pb_;           // find_corners_all: the pairs of circles
   std::vector<std::uint64_t> cand_skip_, key_;  // ... and each crossing's two circles
-  std::span<Disk> near_;                        // N, in near_storage_
-  std::vector<std::pair<double, std::uint32_t>> ring_;
-  std::vector<Vec> hull_, hull_out_;
-  CornerSet corners_;
-  // corners_ in columns, for the vector loops (corners_soa).
-  std::vector<double> kx_, ky_;
-  std::size_t corner_count_ = 0;
-  std::vector<Square> squares_, children_;
 };
 
 }  // namespace

@@ -38,17 +38,23 @@ struct Crossings {
   alignas(16) double x0[2], y0[2], x1[2], y1[2];
 };
 
+// The crossings of the circles of radius sqrt(r2) about a and a + e (d2 = |e|^2 > 0): the
+// one left of the line from a to a + e in (x0, y0), the other in (x1, y1).
+inline void equal_crossings(double ax, double ay, double ex, double ey, double d2, double r2,
+                            double& x0, double& y0, double& x1, double& y1) {
+  const double h = std::sqrt(std::max(0.0, r2 / d2 - 0.25));  // half chord / d
+  const double mx = ax + 0.5 * ex, my = ay + 0.5 * ey;
+  x0 = mx - h * ey;
+  y0 = my + h * ex;
+  x1 = mx + h * ey;
+  y1 = my - h * ex;
+}
+
 // One pair's crossings into slot k of c (the reference, and the tail of the vector loops).
 inline void crossing_scalar(const double* X, const double* Y, std::size_t a, std::size_t b,
                             double r2, Crossings& c, int k) {
   const double ex = X[b] - X[a], ey = Y[b] - Y[a];
-  const double d2 = ex * ex + ey * ey;
-  const double h = std::sqrt(std::max(0.0, r2 / d2 - 0.25));  // half chord / d
-  const double mx = X[a] + 0.5 * ex, my = Y[a] + 0.5 * ey;
-  c.x0[k] = mx - h * ey;
-  c.y0[k] = my + h * ex;
-  c.x1[k] = mx + h * ey;
-  c.y1[k] = my - h * ex;
+  equal_crossings(X[a], Y[a], ex, ey, ex * ex + ey * ey, r2, c.x0[k], c.y0[k], c.x1[k], c.y1[k]);
 }
 
 inline Crossings crossings_scalar(const double* X, const double* Y, std::size_t a0, std::size_t b0,

@@ -75,6 +75,10 @@ struct SiftStats {
   std::size_t corner_cache_lookups = 0, corner_cache_hits = 0;
   std::size_t neighbour_list_lookups = 0, neighbour_list_hits = 0;
   SiftMethod method = SiftMethod::triangulation;
+  // The pairs' lists of N (sift_near.hpp), grid and block paths: gathers into them, and how
+  // many overflowed the list's capacity (and gathered again into a larger one). The block
+  // path counts only the pairs tried outside its side-by-side regions.
+  std::size_t near_list_gathers = 0, near_list_overflows = 0;
 };
 
 /// Sifts `samples` over `field.domain()`.
