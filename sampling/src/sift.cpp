@@ -17,7 +17,8 @@
 // A replacement o must lie in V (then |x_i - o| >= r_i for every remaining sample, eq. 2a)
 // and cover all of the above (eq. 2b); both are checked for every candidate.
 // The constant-radius grid path is in sift_grid.cpp, the variable-radius block path in
-// sift_blocks.cpp, what they share in sift_common.hpp.
+// sift_blocks.cpp; the judge of a pair, the corners' tests and the search for o that all three
+// share in sift_judge.hpp (here with the power cells as its region: kPowerCells).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
@@ -36,6 +37,7 @@
 #include "sift_common.hpp"
 #include "sift_corners.hpp"
 #include "sift_geometry.hpp"
+#include "sift_judge.hpp"
 #include "sift_passes.hpp"
 #include "sift_search.hpp"
 #include "stipple/sampling/random.hpp"
@@ -66,6 +68,57 @@ struct LocalDisk {
   std::uint32_t index;
 };
 
+// The triangulation's neighbourhood for the shared judge (sift_judge.hpp): N is p's and q's
+// neighbours in it, and their clipped power cells bound the void (kPowerCells).
+struct CellNeighbourhood {
+  using Disk = LocalDisk;
+  static constexpr bool kEndsFirstFound = false;
+  static constexpr bool kVectorLoops = false;
+  static constexpr bool kPowerCells = true;
+
+  const SizingField* field = nullptr;
+  double constant_radius = 0;  // > 0 when the field is constant: saves the field calls
+  Domain domain;
+  // cell(p) and cell(q) clipped to the domain and to their disk's box (owner_cell), and
+  // whether the void is tested in them yet.
+  std::vector<Vec> cell_p, cell_q;
+  bool cells = false;
+
+  double r(const Disk& k) const { return std::sqrt(k.r2); }
+  double r2(const Disk& k) const { return k.r2; }
+  double radius_at(double x, double y) const {
+    return constant_radius > 0 ? constant_radius : field->radius(x, y);
+  }
+  bool crossings(double ax, double ay, double ra, double ra2, double bx, double by, double rb,
+                 double rb2, Vec (&x)[2]) const {
+    return circle_crossings({ax, ay}, ra, ra2, {bx, by}, rb, rb2, x);
+  }
+  bool square_reaches(double x0, double y0, double x1, double y1, double far2) const {
+    double rmax = constant_radius;
+    if (rmax == 0) {
+      const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain.width),
+                        std::min(y1, domain.height)};
+      rmax = field->radius_range(clamped).max;
+    }
+    return far2 < rmax * rmax;
+  }
+  bool in_cells(double x, double y, double tolerance) const {
+    return inside_convex(cell_p, {x, y}, tolerance) || inside_convex(cell_q, {x, y}, tolerance);
+  }
+  static bool inside_convex(const std::vector<Vec>& poly, const Vec& p, double tolerance) {
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = i + 1 == n ? 0 : i + 1;
+      const Vec& a = poly[i];
+      const Vec& b = poly[j];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      const double c = ex * (p.y - a.y) - ey * (p.x - a.x);
+      if (c < -tolerance * std::sqrt(ex * ex + ey * ey)) return false;
+    }
+    return true;
+  }
+};
+
 class Sifter {
  public:
   Sifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
@@ -73,6 +126,7 @@ class Sifter {
     const RadiusRange global = field.global_range();
     constant_radius_ = global.min == global.max ? global.max : 0;
     samples_.assign(input.begin(), input.end());
+    judge_.neighbourhood() = {&field, constant_radius_, domain_, {}, {}, false};
   }
 
   std::vector<Sample> run(SiftStats& stats) {
@@ -192,22 +246,10 @@ class Sifter {
 
   // --- one pair --------------------------------------------------------------------------------
 
-  static bool inside_convex(const std::vector<Vec>& poly, std::size_t begin, std::size_t end,
-                            const Vec& p, double tolerance) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::size_t j = i + 1 == end ? begin : i + 1;
-      const Vec& a = poly[i];
-      const Vec& b = poly[j];
-      const double ex = b.x - a.x, ey = b.y - a.y;
-      const double c = ex * (p.y - a.y) - ey * (p.x - a.x);
-      if (c < -tolerance * std::sqrt(ex * ex + ey * ey)) return false;
-    }
-    return true;
-  }
-
   LocalDisk local_disk(std::uint32_t i) const {
     const Sample& s = samples_[i];
-    const double x = s.x - origin_.x, y = s.y - origin_.y, r2 = s.r * s.r;
+    const Vec& origin = judge_.origin();
+    const double x = s.x - origin.x, y = s.y - origin.y, r2 = s.r * s.r;
     return {x, y, r2, x * x + y * y - r2, i};
   }
 
@@ -215,10 +257,11 @@ class Sifter {
   // bounding box of c's disk (the void inside the cell lies in the disk).
   void owner_cell(const LocalDisk& c, const LocalDisk& other, std::vector<Vec>& poly) {
     const double r = std::sqrt(c.r2);
-    const double x0 = std::max(-origin_.x, c.x - r),
-                 x1 = std::min(domain_.width - origin_.x, c.x + r);
-    const double y0 = std::max(-origin_.y, c.y - r),
-                 y1 = std::min(domain_.height - origin_.y, c.y + r);
+    const Vec& origin = judge_.origin();
+    const double x0 = std::max(-origin.x, c.x - r),
+                 x1 = std::min(domain_.width - origin.x, c.x + r);
+    const double y0 = std::max(-origin.y, c.y - r),
+                 y1 = std::min(domain_.height - origin.y, c.y + r);
     poly.clear();
     if (!(x0 < x1 && y0 < y1)) return;
     poly.push_back({x0, y0});
@@ -226,38 +269,23 @@ class Sifter {
     poly.push_back({x1, y1});
     poly.push_back({x0, y1});
     clip_convex(poly, 2 * (other.x - c.x), 2 * (other.y - c.y), other.pw - c.pw, side_, clip_out_);
-    for (const LocalDisk& j : near_) {
+    for (const LocalDisk& j : judge_.near()) {
       if (poly.empty()) return;
       clip_convex(poly, 2 * (j.x - c.x), 2 * (j.y - c.y), j.pw - c.pw, side_, clip_out_);
     }
-  }
-
-  // Adds a corner; returns false when it proves that no replacement can exist: two corners
-  // at least 2 r_max apart cannot both lie within r(o) <= r_max of one o. About 9 in 10 tried
-  // pairs fail this way, so corners are computed cheapest first and the pair is dropped at the
-  // first such corner instead of after all of them. The threshold is the cover margin's own
-  // bound (both distances < r sqrt(1 - margin)), so this rejects only what judge() would.
-  bool add_corner(double x, double y) { return corners_.add(x, y); }
-
-  // Whether a disk of N other than `skip_a` and `skip_b` strictly covers x.
-  bool covered_by_near(const Vec& x, std::uint32_t skip_a, std::uint32_t skip_b) const {
-    for (const LocalDisk& k : near_) {
-      if (k.index == skip_a || k.index == skip_b) continue;
-      const double dx = x.x - k.x, dy = x.y - k.y;
-      if (dx * dx + dy * dy < k.r2) return true;
-    }
-    return false;
   }
 
   // The corners of V ∩ cell = cell \ ∪_N D_k (see the top of the file): the cell's vertices
   // (here), the crossings of its edges with the circles (add_edge_crossings) and the
   // circle-circle intersections inside it (add_circle_crossings), each kept when no other disk
   // of N covers it. Together with the farthest-point test of `judge` these are every point
-  // where |x - o| can be largest over the void. Each returns false as soon as add_corner
-  // proves the pair cannot be replaced.
+  // where |x - o| can be largest over the void. Each returns false as soon as a corner proves
+  // the pair cannot be replaced.
   bool add_cell_void(const std::vector<Vec>& cell) {
     for (const Vec& v : cell) {
-      if (!covered_by_near(v, kNoIndex, kNoIndex) && !add_corner(v.x, v.y)) return false;
+      if (!judge_.covered(v.x, v.y, kNoIndex, kNoIndex) && !judge_.add_corner(v.x, v.y)) {
+        return false;
+      }
     }
     return true;
   }
@@ -270,7 +298,7 @@ class Sifter {
       const double dx = b.x - a.x, dy = b.y - a.y;
       const double qa = dx * dx + dy * dy;
       if (qa == 0) continue;
-      for (const LocalDisk& k : near_) {
+      for (const LocalDisk& k : judge_.near()) {
         const double ax = a.x - k.x, ay = a.y - k.y;
         const double qb = 2 * (dx * ax + dy * ay);
         const double qc = ax * ax + ay * ay - k.r2;
@@ -283,7 +311,9 @@ class Sifter {
         for (double t : roots) {
           if (!(t >= 0 && t <= 1)) continue;
           const Vec x{a.x + t * dx, a.y + t * dy};
-          if (!covered_by_near(x, k.index, kNoIndex) && !add_corner(x.x, x.y)) return false;
+          if (!judge_.covered(x.x, x.y, k.index, kNoIndex) && !judge_.add_corner(x.x, x.y)) {
+            return false;
+          }
         }
       }
     }
@@ -292,110 +322,38 @@ class Sifter {
 
   // All circle-circle crossings inside cell(p) or cell(q), each computed once for both.
   bool add_circle_crossings() {
-    for (std::size_t i = 0; i < near_.size(); ++i) {
-      for (std::size_t j = i + 1; j < near_.size(); ++j) {
-        if (!add_crossings(near_[i], near_[j], Region::cells)) return false;
+    const NearDisks<LocalDisk>& near = judge_.near();
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      for (std::size_t j = i + 1; j < near.size(); ++j) {
+        if (!judge_.add_crossings(near[i], near[j])) return false;
       }
     }
     return true;
   }
 
-  // Convex hull of corners_ into hull_ (monotone chain): covering the hull covers them all.
-  void corner_hull() { convex_hull(corners_.points(), hull_, hull_out_); }
-
-  // Candidate o (global coordinates); returns the slack (> 0) when valid, else a value <= 0.
-  double judge(double ox, double oy) {
-    if (!domain_.contains(ox, oy)) return 0;
-    const Vec o{ox - origin_.x, oy - origin_.y};
-    if (!inside_convex(cell_p_, 0, cell_p_.size(), o, 0) &&
-        !inside_convex(cell_q_, 0, cell_q_.size(), o, 0)) {
-      return 0;
-    }
-    for (const LocalDisk& k : near_) {
-      const double dx = o.x - k.x, dy = o.y - k.y;
-      if (dx * dx + dy * dy < k.r2 * (1 + kConflictMargin)) return 0;
-    }
-    const double r = constant_radius_ > 0 ? constant_radius_ : field_.radius(ox, oy);
-    const double limit = r * r * (1 - kCoverMargin);
-    double worst = 0;
-    for (const Vec& c : corners_.points()) {
-      const double dx = c.x - o.x, dy = c.y - o.y;
-      worst = std::max(worst, dx * dx + dy * dy);
-      if (worst >= limit) return 0;
-    }
-    // The farthest point of each circle from o, when it bounds the void.
-    for (const LocalDisk& k : near_) {
-      const double dx = k.x - o.x, dy = k.y - o.y;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      const double rk = std::sqrt(k.r2);
-      const Vec far{k.x + rk * dx / d, k.y + rk * dy / d};
-      const double fx = far.x - o.x, fy = far.y - o.y;
-      const double f2 = fx * fx + fy * fy;
-      if (f2 <= worst) continue;  // farther corners are covered already
-      // Tolerant inside tests: checking a point slightly outside only over-constrains.
-      if ((inside_convex(cell_p_, 0, cell_p_.size(), far, tolerance_) ||
-           inside_convex(cell_q_, 0, cell_q_.size(), far, tolerance_)) &&
-          !covered_by_near(far, k.index, kNoIndex)) {
-        worst = f2;
-        if (worst >= limit) return 0;
-      }
-    }
-    return limit - worst;
-  }
-
-  bool square_survives(double x0, double y0, double side) {
-    const double x1 = x0 + side, y1 = y0 + side;
-    if (x0 > domain_.width || y0 > domain_.height || x1 < 0 || y1 < 0) return false;
-    const double lx0 = x0 - origin_.x, ly0 = y0 - origin_.y, lx1 = lx0 + side, ly1 = ly0 + side;
-    for (const LocalDisk& k : near_) {
-      const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
-      const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
-      if (fx * fx + fy * fy < k.r2) return false;  // inside a neighbour's disk
-    }
-    double rmax = constant_radius_;
-    if (rmax == 0) {
-      const Box clamped{std::max(x0, 0.0), std::max(y0, 0.0), std::min(x1, domain_.width),
-                        std::min(y1, domain_.height)};
-      rmax = field_.radius_range(clamped).max;
-    }
-    const double r2 = rmax * rmax;
-    for (const Vec& c : hull_) {
-      const double dx = std::max({lx0 - c.x, 0.0, c.x - lx1});
-      const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
-      if (dx * dx + dy * dy >= r2) return false;  // no disk from here reaches this corner
-    }
-    return true;
-  }
-
-  // Flat-quadtree search for o inside the corners' box. Returns false when none was found.
-  bool resample(Vec& found) {
-    return search_corner_box(
-        corners_, origin_, std::nullopt, rng_, options_.placement, squares_, children_,
-        [this](double x, double y, double side) { return square_survives(x, y, side); },
-        [this](double x, double y) { return judge(x, y); }, found);
-  }
-
-  // N into near_, and into ring_ the pairs of N consecutive around p or q (the pairs whose
-  // circles' crossing is most likely a corner: the paper's L_pq).
+  // N into the judge's list, and into ring_ the pairs of N consecutive around p or q (the pairs
+  // whose circles' crossing is most likely a corner: the paper's L_pq).
   void gather_neighbours(std::uint32_t p, std::uint32_t q) {
-    near_.clear();
+    NearDisks<LocalDisk>& near = judge_.near();
+    const Vec& origin = judge_.origin();
+    near.clear();
     ring_.clear();
     constexpr std::uint32_t kNone = kNoIndex;
     auto add = [&](std::uint32_t i, Vh v) -> std::uint32_t {
       if (i == p || i == q) return kNone;
-      for (std::uint32_t j = 0; j < near_.size(); ++j) {
-        if (near_[j].index == i) return j;
+      for (std::uint32_t j = 0; j < near.size(); ++j) {
+        if (near[j].index == i) return j;
       }
       if (v == Vh()) {
-        near_.push_back(local_disk(i));
+        near.offer(local_disk(i), true);
       } else {
         // From the vertex, which is in cache already: samples_ is in input order, so reading
         // it here was a cache miss per neighbour. The weight is exactly r^2 (see build()).
         const WeightedPoint& w = v->point();
-        const double x = w.x() - origin_.x, y = w.y() - origin_.y, r2 = w.weight();
-        near_.push_back({x, y, r2, x * x + y * y - r2, i});
+        const double x = w.x() - origin.x, y = w.y() - origin.y, r2 = w.weight();
+        near.offer({x, y, r2, x * x + y * y - r2, i}, true);
       }
-      return static_cast<std::uint32_t>(near_.size() - 1);
+      return static_cast<std::uint32_t>(near.size() - 1);
     };
     if (rt_.dimension() < 2) {
       for (std::uint32_t i = 0; i < samples_.size(); ++i) {
@@ -442,52 +400,17 @@ class Sifter {
   // The crossings of the circles of ring_ pairs that are void corners; false as soon as
   // add_corner rejects. A cheap first pass, before any cell is computed: most rejected pairs
   // are rejected here.
-  bool add_ring_crossings(const LocalDisk& dp, const LocalDisk& dq) {
-    ring_p_ = &dp;
-    ring_q_ = &dq;
+  // Before the cells are computed, a point covered by no disk of N is in cell(p) ∪ cell(q)
+  // (clipped to the domain) iff it lies in D_p ∪ D_q and the domain: all of p's and q's
+  // power-diagram neighbours are in N, so with pow_k(x) >= 0 for every k in N, x is in one of
+  // the two cells iff pow_p(x) <= 0 or pow_q(x) <= 0. The judge tests that (cells = false),
+  // tolerant like the cell tests of the full pass, so that the ring's corners are (up to
+  // rounding) a subset of the full set.
+  bool add_ring_crossings() {
+    const NearDisks<LocalDisk>& near = judge_.near();
+    judge_.neighbourhood().cells = false;
     for (const auto& [a, b] : ring_) {
-      if (!add_crossings(near_[a], near_[b], Region::disks)) return false;
-    }
-    return true;
-  }
-
-  // Whether x, a point covered by no disk of N, lies in cell(p) ∪ cell(q) (clipped to the
-  // domain), without the cells: all of p's and q's power-diagram neighbours are in N, so with
-  // pow_k(x) >= 0 for every k in N, x is in one of the two cells iff pow_p(x) <= 0 or
-  // pow_q(x) <= 0, i.e. iff it lies in D_p ∪ D_q. Tolerant like the cell tests of the full
-  // pass, so that the ring's corners are (up to rounding) a subset of the full set.
-  bool in_pair_region(const Vec& x) const {
-    if (x.x < -origin_.x - tolerance_ || x.y < -origin_.y - tolerance_ ||
-        x.x > domain_.width - origin_.x + tolerance_ ||
-        x.y > domain_.height - origin_.y + tolerance_) {
-      return false;
-    }
-    for (const LocalDisk* c : {ring_p_, ring_q_}) {
-      const double dx = x.x - c->x, dy = x.y - c->y;
-      if (dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance)) return true;
-    }
-    return false;
-  }
-
-  // Where add_crossings looks for void points: in the clipped cells (exact for any input), or
-  // in D_p ∪ D_q and the domain (the same for a maximal input; needs no cells).
-  enum class Region { cells, disks };
-
-  // The crossings of circles k and l that are void corners (covered by no other disk of N and
-  // inside `region`).
-  bool add_crossings(const LocalDisk& k, const LocalDisk& l, Region region) {
-    Vec crossings[2];
-    if (!circle_crossings({k.x, k.y}, std::sqrt(k.r2), k.r2, {l.x, l.y}, std::sqrt(l.r2), l.r2,
-                          crossings)) {
-      return true;
-    }
-    for (const Vec& x : crossings) {
-      const bool inside = region == Region::cells
-                              ? inside_convex(cell_p_, 0, cell_p_.size(), x, tolerance_) ||
-                                    inside_convex(cell_q_, 0, cell_q_.size(), x, tolerance_)
-                              : in_pair_region(x);
-      if (!inside) continue;
-      if (!covered_by_near(x, k.index, l.index) && !add_corner(x.x, x.y)) return false;
+      if (!judge_.add_crossings(near[a], near[b])) return false;
     }
     return true;
   }
@@ -497,11 +420,6 @@ class Sifter {
     DCHECK_NE(p, q);
     const Sample& sp = samples_[p];
     const Sample& sq = samples_[q];
-    origin_ = {0.5 * (sp.x + sq.x), 0.5 * (sp.y + sq.y)};
-    gather_neighbours(p, q);
-    const LocalDisk dp = local_disk(p), dq = local_disk(q);
-    corners_.clear();
-    tolerance_ = kInsideTolerance * (sp.r + sq.r);
     double r_max = constant_radius_;
     if (r_max == 0) {
       // o is only accepted inside cell(p) ∪ cell(q), which lies in the disks' boxes.
@@ -511,33 +429,43 @@ class Sifter {
                     std::min(domain_.height, std::max(sp.y + sp.r, sq.y + sq.r))};
       r_max = field_.radius_range(box).max;
     }
-    corners_.set_reach2(4 * r_max * r_max * (1 - kCoverMargin));
+    judge_.start(domain_, sp, sq, kInsideTolerance * (sp.r + sq.r), r_max);
+    NearDisks<LocalDisk>& near = judge_.near();
+    gather_neighbours(p, q);
+    while (near.overflow()) {  // again, with room for twice as many
+      near.reserve(2 * near.capacity());
+      gather_neighbours(p, q);
+    }
+    const LocalDisk dp = local_disk(p), dq = local_disk(q);
     // Likeliest corners first, so that most pairs are rejected early. For a maximal input the
     // ring's corners are a subset of the full set, which is recomputed from scratch for pairs
     // that pass; otherwise the ring can only reject more, never accept what the full set would
     // not.
-    if (!add_ring_crossings(dp, dq)) return Outcome::kept;
-    owner_cell(dp, dq, cell_p_);
-    owner_cell(dq, dp, cell_q_);
-    corners_.clear();
-    if (!add_cell_void(cell_p_) || !add_cell_void(cell_q_) || !add_edge_crossings(cell_p_) ||
-        !add_edge_crossings(cell_q_) || !add_circle_crossings()) {
+    if (!add_ring_crossings()) return Outcome::kept;
+    CellNeighbourhood& cells = judge_.neighbourhood();
+    owner_cell(dp, dq, cells.cell_p);
+    owner_cell(dq, dp, cells.cell_q);
+    cells.cells = true;
+    judge_.corners().clear();
+    if (!add_cell_void(cells.cell_p) || !add_cell_void(cells.cell_q) ||
+        !add_edge_crossings(cells.cell_p) || !add_edge_crossings(cells.cell_q) ||
+        !add_circle_crossings()) {
       return Outcome::kept;
     }
     Vec o{};
-    bool replace_by_nothing = corners_.empty();  // the pair covers nothing alone
+    bool replace_by_nothing = judge_.corners().empty();  // the pair covers nothing alone
     if (!replace_by_nothing) {
-      corner_hull();
-      if (!resample(o)) return Outcome::kept;
+      judge_.corner_hull();
+      if (!judge_.resample(rng_, options_.placement, o)) return Outcome::kept;
     }
     // Accept: retriangulate locally (CGAL removes and inserts; both stay within the void).
     rt_.remove(handles_[p]);
     rt_.remove(handles_[q]);
     alive_[p] = alive_[q] = 0;
     handles_[p] = handles_[q] = Vh();
-    for (const LocalDisk& k : near_) dirty[k.index] = 1;
+    for (const LocalDisk& k : near) dirty[k.index] = 1;
     Rt::Face_handle hint;
-    if (!near_.empty()) hint = handles_[near_.front().index]->face();
+    if (!near.empty()) hint = handles_[near[0].index]->face();
     if (!replace_by_nothing) {
       const double r = constant_radius_ > 0 ? constant_radius_ : field_.radius(o.x, o.y);
       const std::uint32_t index = static_cast<std::uint32_t>(samples_.size());
@@ -566,17 +494,11 @@ class Sifter {
   std::size_t hidden_dropped_ = 0;
 
   // Scratch of one pair, reused so that a pair allocates nothing once warm.
-  Vec origin_;
-  std::vector<LocalDisk> near_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ring_;  // positions in near_
+  PairJudge<CellNeighbourhood> judge_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ring_;  // positions in N
   std::vector<std::pair<std::uint32_t, std::uint32_t>> side_ring_[2];
-  const LocalDisk* ring_p_ = nullptr;  // the pair, for in_pair_region
-  const LocalDisk* ring_q_ = nullptr;
-  std::vector<Vec> cell_p_, cell_q_, clip_out_, hull_, hull_out_;
-  CornerSet corners_;
+  std::vector<Vec> clip_out_;
   std::vector<double> side_;
-  double tolerance_ = 0;  // for point-in-cell tests of void points, relative to the radii
-  std::vector<Square> squares_, children_;
 };
 
 }  // namespace

@@ -55,17 +55,9 @@ void store_relaxed(double& x, double v) {
 
 // --- variable radii: blocks of sample lists instead of the triangulation ---------------------
 //
-// The same exact judgement as the grid path, for disks of any radii. Removing p and q uncovers
-// only points of D_p ∪ D_q, and among those exactly the ones no disk of
-// N = {k : D_k meets D_p or D_q} covers:
-//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
-// Its boundary is made of arcs of the circles of N ∪ {p, q} and pieces of the rectangle's
-// sides, so |x - o| is largest over V at a corner (a crossing of two circles, of a circle and
-// a side, or a rectangle corner, each in V) or at the farthest point of a circle from o when
-// that point is in V; judge() checks all of them against r(o) = field.radius(o). o is drawn in
-// D_p ∪ D_q, outside every disk of N: a disk not in N misses D_p ∪ D_q, so |x_i - o| >= r_i
-// for every remaining sample (eq. 2a). Neither conflict-freeness nor uncovered centres are
-// assumed; a pair whose void has no corner at all is kept.
+// The same exact judgement as the grid path (sift_judge.hpp), for disks of any radii, with
+// N = {k : D_k meets D_p or D_q} and r(o) = field.radius(o). Neither conflict-freeness nor
+// uncovered centres are assumed; a pair whose void has no corner at all is kept.
 // Samples live in per-block lists (block side at least 2 r_min), each block with the largest
 // radius in it, so that a scan visits only the blocks whose disks can reach the query.
 // Redundant samples, whose own disk misses their power cell (their disk is covered by the
@@ -81,6 +73,7 @@ struct BlockNeighbourhood {
     float angle;
   };
   static constexpr bool kEndsFirstFound = false;
+  static constexpr bool kPowerCells = false;
   static constexpr bool kVectorLoops = false;
 
   const SizingField* field = nullptr;

@@ -36,17 +36,11 @@ namespace {
 // updating it after a replacement is two stores and a load, and the disks that can bound a
 // pair's void are found by scanning the cells within 2 r of p and q.
 //
-// The void, exactly and for any input. Removing p and q uncovers only points of D_p ∪ D_q, and
-// among those exactly the ones no disk of N = {k : |x_k - x_p| < 2r or |x_k - x_q| < 2r}
-// covers (no other disk reaches D_p ∪ D_q):
-//   V = (closed D_p ∪ D_q) ∩ domain \ ∪_{k in N} D_k.
-// Its boundary is made of arcs of the circles of N ∪ {p, q} and of pieces of the rectangle's
-// sides. |x - o| is convex along a side and unimodal along a circle, so its maximum over V is
-// at a corner (a crossing of two circles, of a circle and a side, or a rectangle corner, each
-// in V) or at the farthest point of a circle from o when that point is in V; for every circle
-// of N that point is r + |x_k - o| > r away, so a valid o has none of them in V. With the
-// input conflict-free, p and q themselves lie in V, so V is never empty here.
-// o itself is drawn in D_p ∪ D_q outside every disk of N: no other disk comes within r of it.
+// The void is judged exactly, for any input, by the judge all paths share (sift_judge.hpp),
+// with N = {k : |x_k - x_p| < 2r or |x_k - x_q| < 2r} (no other disk reaches D_p ∪ D_q). For
+// every circle of N the farthest point from o is r + |x_k - o| > r away, so a valid o has none
+// of them in V. With the input conflict-free (try_pair checks), p and q themselves lie in V,
+// so V is never empty here.
 //
 // The sweep rejects most pairs before it gathers N, from corners of the void it knows already:
 // the "private corners" of p and of q (see below), cached while the sweep passes them.
@@ -84,6 +78,7 @@ struct GridNeighbourhood {
     float angle;
   };
   static constexpr bool kEndsFirstFound = true;  // N is in cell order (see try_pair)
+  static constexpr bool kPowerCells = false;
 #if defined(__SSE2__)
   static constexpr bool kVectorLoops = true;
 #else

@@ -1,11 +1,13 @@
 #pragma once
-// The judge of one pair (p, q), written once for the sifters that find their neighbours on a
-// grid (sift_grid.cpp, one constant radius) or in blocks (sift_blocks.cpp, any radii): the
-// exact void, its corners (the domain's border included), the test of a candidate o, the test
-// of a quadtree square and the search for o. What differs between the paths is a policy, in
-// the manner of CGAL Mesh_2's levels: the Neighbourhood supplies the radii of N's disks and
-// how two of them cross (constant or per disk), the field's radius at o and its bounds over a
-// square, and, for the grid, vector loops over N and the corners.
+// The judge of one pair (p, q), written once for the three sifters, which find their
+// neighbours on a grid (sift_grid.cpp, one constant radius), in blocks (sift_blocks.cpp, any
+// radii) or in a regular triangulation (sift.cpp): the exact void, its corners (the domain's
+// border included), the test of a candidate o, the test of a quadtree square and the search
+// for o. What differs between the paths is a policy, in the manner of CGAL Mesh_2's levels:
+// the Neighbourhood supplies the radii of N's disks and how two of them cross (constant or per
+// disk), the field's radius at o and its bounds over a square, for the grid vector loops over
+// N and the corners, and for the triangulation the pair's power cells, which bound its void
+// there (kPowerCells, below).
 //
 // The void, exactly and for any input. Removing p and q uncovers only points of D_p ∪ D_q,
 // and among those exactly the ones no disk of N = {k : D_k meets D_p or D_q} covers:
@@ -27,6 +29,15 @@
 //   bool square_reaches(double x0, double y0, double x1, double y1, double far2) const;
 //   static constexpr bool kEndsFirstFound;  // see axis_ends()
 //   static constexpr bool kVectorLoops;     // then vectorized(), vector_judge, vector_square
+//   static constexpr bool kPowerCells;      // then cells, in_cells(x, y, tolerance)
+//
+// With kPowerCells (the triangulation: N is p's and q's neighbours in it), the void is
+//   V = (cell(p) ∪ cell(q)) \ ∪_{k in N} D_k
+// (cells clipped to the domain; see sift.cpp): a point is in the void when it is in a cell
+// (with the tolerance), or, while `cells` is false (a first pass before the cells exist), in
+// D_p ∪ D_q and the domain, and strictly inside no disk of N. o must lie in a cell; the cells'
+// edges, not p's and q's circles, bound V, and no bound of r(o) cuts the search (r_max only
+// rejects corners too far apart).
 
 #include <algorithm>
 #include <cmath>
@@ -96,6 +107,13 @@ class PairJudge {
   // covering x is likelier; it changes no answer.
   bool in_void(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b,
                std::size_t start = 0) const {
+    return in_pair_region(x, y) && !covered(x, y, skip_a, skip_b, start);
+  }
+  // Whether x may lie in the closed region the void is cut from (see in_void).
+  bool in_pair_region(double x, double y) const {
+    if constexpr (Neighbourhood::kPowerCells) {
+      if (nb_.cells) return nb_.in_cells(x, y, tolerance_);
+    }
     if (x < dom_x0_ - tolerance_ || x > dom_x1_ + tolerance_ || y < dom_y0_ - tolerance_ ||
         y > dom_y1_ + tolerance_) {
       return false;
@@ -105,22 +123,27 @@ class PairJudge {
       const double dx = x - c->x, dy = y - c->y;
       in_pair |= dx * dx + dy * dy <= c->r2 * (1 + kInsideTolerance);
     }
-    if (!in_pair) return false;
+    return in_pair;
+  }
+  // Whether a disk of N other than skip_a and skip_b covers x: strictly, and with the
+  // tolerance unless kPowerCells.
+  bool covered(double x, double y, std::uint32_t skip_a, std::uint32_t skip_b,
+               std::size_t start = 0) const {
+    constexpr double kShrink = Neighbourhood::kPowerCells ? 1.0 : 1 - kInsideTolerance;
     // One branch per disk (`&`, not `&&`): the outcomes are random.
     auto covers = [&](const Disk& k) {
       const double dx = x - k.x, dy = y - k.y;
-      return (dx * dx + dy * dy < nb_.r2(k) * (1 - kInsideTolerance)) & (k.index != skip_a) &
-             (k.index != skip_b);
+      return (dx * dx + dy * dy < nb_.r2(k) * kShrink) & (k.index != skip_a) & (k.index != skip_b);
     };
     const std::size_t n = near_.size();
     if (start >= n) start = 0;
     for (std::size_t i = start; i < n; ++i) {
-      if (covers(near_[i])) return false;
+      if (covers(near_[i])) return true;
     }
     for (std::size_t i = 0; i < start; ++i) {
-      if (covers(near_[i])) return false;
+      if (covers(near_[i])) return true;
     }
-    return true;
+    return false;
   }
 
   // Adds a corner; false when it proves that no replacement can exist (two corners too far
@@ -251,7 +274,9 @@ class PairJudge {
   double judge(double ox, double oy) {
     if (!domain_.contains(ox, oy)) return 0;
     const Vec o{ox - origin_.x, oy - origin_.y};
-    {
+    if constexpr (Neighbourhood::kPowerCells) {
+      if (!nb_.in_cells(o.x, o.y, 0)) return 0;
+    } else {
       const double px = o.x - dp_.x, py = o.y - dp_.y, qx = o.x - dq_.x, qy = o.y - dq_.y;
       if (px * px + py * py >= dp_.r2 && qx * qx + qy * qy >= dq_.r2) return 0;
     }
@@ -264,20 +289,34 @@ class PairJudge {
     const double limit = r * r * (1 - kCoverMargin);
     if (worst >= limit) return 0;
     // The farthest point of each circle from o, when it may lie in the void.
+    // (o is outside every disk of N: there d > r > 0. The triangulation's far point and its
+    // distance are rounded as |far - o|, the others' as d + r.)
     auto far_ok = [&](double cx, double cy, double cr, double cr2, std::uint32_t index,
                       std::size_t start) {
       const double dx = cx - o.x, dy = cy - o.y;
       const double d2 = dx * dx + dy * dy;
-      if (!(d2 > kDegenerateDistance2 * cr2)) return false;
-      const double d = std::sqrt(d2), s = cr / d;
-      const double f = d + cr, f2 = f * f;
+      Vec far;
+      double f2;
+      if constexpr (Neighbourhood::kPowerCells) {
+        const double d = std::sqrt(d2);
+        far = {cx + cr * dx / d, cy + cr * dy / d};
+        const double fx = far.x - o.x, fy = far.y - o.y;
+        f2 = fx * fx + fy * fy;
+      } else {
+        if (!(d2 > kDegenerateDistance2 * cr2)) return false;
+        const double d = std::sqrt(d2), s = cr / d;
+        far = {cx + s * dx, cy + s * dy};
+        const double f = d + cr;
+        f2 = f * f;
+      }
       if (f2 <= worst) return true;
-      if (!in_void(cx + s * dx, cy + s * dy, index, kNoIndex, start)) return true;
+      if (!in_void(far.x, far.y, index, kNoIndex, start)) return true;
       worst = f2;
       return worst < limit;
     };
-    if (!far_ok(dp_.x, dp_.y, dp_.r, dp_.r2, dp_.index, 0) ||
-        !far_ok(dq_.x, dq_.y, dq_.r, dq_.r2, dq_.index, 0)) {
+    // p's and q's circles bound the void unless the cells do.
+    if (!Neighbourhood::kPowerCells && (!far_ok(dp_.x, dp_.y, dp_.r, dp_.r2, dp_.index, 0) ||
+                                        !far_ok(dq_.x, dq_.y, dq_.r, dq_.r2, dq_.index, 0))) {
       return 0;
     }
     for (std::size_t i = 0; i < near_.size(); ++i) {
@@ -298,13 +337,15 @@ class PairJudge {
       // centres among them: the square meets D_p ∪ D_q.
       if (nb_.vectorized()) return nb_.vector_square(lx0, ly0, lx1, ly1, near_.size());
     }
-    bool in_pair = false;
-    for (const PairDisk* c : {&dp_, &dq_}) {
-      const double dx = std::max({lx0 - c->x, 0.0, c->x - lx1});
-      const double dy = std::max({ly0 - c->y, 0.0, c->y - ly1});
-      in_pair |= dx * dx + dy * dy < c->r2;
+    if constexpr (!Neighbourhood::kPowerCells) {  // o lies in D_p ∪ D_q
+      bool in_pair = false;
+      for (const PairDisk* c : {&dp_, &dq_}) {
+        const double dx = std::max({lx0 - c->x, 0.0, c->x - lx1});
+        const double dy = std::max({ly0 - c->y, 0.0, c->y - ly1});
+        in_pair |= dx * dx + dy * dy < c->r2;
+      }
+      if (!in_pair) return false;
     }
-    if (!in_pair) return false;
     for (const Disk& k : near_) {
       const double fx = std::max(std::abs(lx0 - k.x), std::abs(lx1 - k.x));
       const double fy = std::max(std::abs(ly0 - k.y), std::abs(ly1 - k.y));
@@ -316,16 +357,20 @@ class PairJudge {
       const double dy = std::max({ly0 - c.y, 0.0, c.y - ly1});
       far2 = std::max(far2, dx * dx + dy * dy);
     }
-    if (far2 >= r_max_ * r_max_) return false;  // no disk from here reaches some corner
+    // No disk from here reaches some corner (r_max bounds r(o) in D_p ∪ D_q).
+    if (!Neighbourhood::kPowerCells && far2 >= r_max_ * r_max_) return false;
     // The same with the radii over this square only.
     return nb_.square_reaches(x0, y0, x1, y1, far2);
   }
 
   // The flat-quadtree search for o inside the corners' box, cut to where o can be within
-  // r_max of the extreme corners (it must cover them all). `found` in global coordinates.
+  // r_max of the extreme corners (it must cover them all; not with kPowerCells). `found` in
+  // global coordinates.
   bool resample(Rng& rng, Placement placement, Vec& found) {
+    const std::optional<double> reach =
+        Neighbourhood::kPowerCells ? std::nullopt : std::optional<double>(r_max_);
     return search_corner_box(
-        corners_, origin_, r_max_, rng, placement, squares_, children_,
+        corners_, origin_, reach, rng, placement, squares_, children_,
         [this](double x, double y, double side) { return square_survives(x, y, side); },
         [this](double x, double y) { return judge(x, y); }, found);
   }

@@ -23,8 +23,9 @@ class NearDisks {
   void reserve(std::size_t capacity) {
     DCHECK_GT(capacity, std::size_t(0));
     storage_.resize(capacity + 1);  // one slot past the last for the branch-free offer()
+    capacity_ = capacity;
   }
-  std::size_t capacity() const { return storage_.size() - 1; }
+  std::size_t capacity() const { return capacity_; }
 
   // Starts a gather.
   void clear() {
@@ -35,11 +36,11 @@ class NearDisks {
   // Writes d into the next slot and keeps it when `take`; past the capacity, sets the
   // overflow flag instead (the list then holds the first capacity() disks taken).
   void offer(const Disk& d, bool take) {
-    DCHECK_LE(size_, capacity());
+    DCHECK_LE(size_, capacity_);
     storage_[size_] = d;
     size_ += take;
-    if (size_ > capacity()) [[unlikely]] {
-      size_ = capacity();
+    if (size_ > capacity_) [[unlikely]] {
+      size_ = capacity_;
       if (!overflow_) ++overflows_;
       overflow_ = true;
     }
@@ -68,7 +69,7 @@ class NearDisks {
 
  private:
   std::vector<Disk> storage_;
-  std::size_t size_ = 0;
+  std::size_t size_ = 0, capacity_ = 0;
   bool overflow_ = false;
   std::size_t gathers_ = 0, overflows_ = 0;
 };
