@@ -102,7 +102,7 @@ struct BlockNeighbourhood {
   }
 
   // An upper bound of the field's radius over the box (global coordinates).
-  double field_bound(double x0, double y0, double x1, double y1) const {
+  [[gnu::always_inline]] double field_bound(double x0, double y0, double x1, double y1) const {
     const std::size_t cx0 = blocks.column_of(x0), cx1 = blocks.column_of(x1);
     const std::size_t cy0 = blocks.row_of(y0), cy1 = blocks.row_of(y1);
     double r = 0;

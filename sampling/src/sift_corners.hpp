@@ -37,7 +37,9 @@ class CornerSet {
     return dx * dx + dy * dy >= reach2_;
   }
   // Adds a corner; false, without adding it, when it proves that no replacement can exist.
-  bool add(double x, double y) {
+  // (Inlined into each of the judge's crossing loops: called out of line, it cost the block
+  // path 2% more instructions.)
+  [[gnu::always_inline]] bool add(double x, double y) {
     for (const Vec& c : points_) {
       if (apart(c, x, y)) return false;
     }

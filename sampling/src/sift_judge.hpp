@@ -146,8 +146,11 @@ class PairJudge {
     return false;
   }
 
-  // Adds a corner; false when it proves that no replacement can exist (two corners too far
-  // apart for one disk of r(o) <= r_max).
+  // Adds a corner; false when it proves that no replacement can exist: two corners at least
+  // 2 r_max apart cannot both lie within r(o) <= r_max of one o. About 9 in 10 tried pairs fail
+  // this way, so corners are computed likeliest first and the pair is dropped at the first
+  // such corner. The threshold is the cover margin's own bound (CornerSet), so this rejects
+  // only what judge() would.
   bool add_corner(double x, double y) { return corners_.add(x, y); }
 
   // The crossings of the circles of a and b (each a Disk of N or p or q) that lie in the void.
