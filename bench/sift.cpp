@@ -114,10 +114,14 @@ void camera() {
                                                             : "triangulation";
   std::printf(
       "%dx%d px: %zu -> %zu points, %.1f%% fewer, %zu pairs tried, %zu passes, %zu redundant "
-      "dropped; %s path; CPU s: MPS %.2f, sift %.2f\n\n",
+      "dropped; %s path; CPU s: MPS %.2f, sift %.2f; lists of N: %zu gathers, %zu overflowed "
+      "(%.3f%%)\n\n",
       image.width, image.height, in.size(), out.size(),
       100.0 * (1 - double(out.size()) / double(in.size())), stats.pairs_tried, stats.passes,
-      stats.hidden_dropped, method, t_mps, t_sift);
+      stats.hidden_dropped, method, t_mps, t_sift, stats.near_list_gathers,
+      stats.near_list_overflows,
+      100.0 * double(stats.near_list_overflows) /
+          double(std::max<std::size_t>(1, stats.near_list_gathers)));
 #else
   std::printf("== camera.png: skipped (stipple::sizing not built) ==\n\n");
 #endif

@@ -441,6 +441,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     std::vector<VarSifter> copies;
     copies.reserve(k);
     std::vector<SiftStats> strip_stats(k);
+    const std::size_t gathers = judge_.near().gathers(), overflows = judge_.near().overflows();
     for (std::size_t j = 0; j < k; ++j) {
       VarSifter& r = copies.emplace_back(*this);
       r.lo_ = strips[j].guard_lo;
@@ -476,6 +477,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     for (std::size_t j = 0; j < k; ++j) {
       stats.pairs_tried += strip_stats[j].pairs_tried;
       stats.pairs_replaced += strip_stats[j].pairs_replaced;
+      judge_.near().add_counts_since(copies[j].judge_.near(), gathers, overflows);
       dropped_ += copies[j].dropped_;
       const std::uint32_t used = copies[j].slot_next_ - base[j];
       for (std::uint32_t i = 0; i < used; ++i) move_sample(base[j] + i, to + i);

@@ -66,6 +66,14 @@ class NearDisks {
 
   std::size_t gathers() const { return gathers_; }
   std::size_t overflows() const { return overflows_; }
+  // Adds the counts of a copy's gathers (a sifter's copy for a strip), made after it was
+  // copied from this one with `gathers` and `overflows` already counted.
+  void add_counts_since(const NearDisks& copy, std::size_t gathers, std::size_t overflows) {
+    DCHECK_GE(copy.gathers_, gathers);
+    DCHECK_GE(copy.overflows_, overflows);
+    gathers_ += copy.gathers_ - gathers;
+    overflows_ += copy.overflows_ - overflows;
+  }
 
  private:
   std::vector<Disk> storage_;

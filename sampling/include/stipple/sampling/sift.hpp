@@ -67,7 +67,7 @@ struct SiftStats {
   std::size_t hidden_dropped = 0;  // redundant samples (empty power cell) dropped outright
   std::size_t pairs_removed = 0;   // pairs whose void was empty: removed, nothing inserted
   std::size_t passes = 0;
-  std::size_t regions = 1;           // most regions a pass of the block path swept side by side
+  std::size_t regions = 1;           // most strips a pass of the block path cut the input into
   bool triangulation_valid = false;  // only computed with SiftOptions::validate_triangulation
   // The grid path's accelerators (sift_private_corners.hpp), for measuring them: lookups of
   // the private-corner cache and how many found the sample's corners there; lookups of the
@@ -76,8 +76,8 @@ struct SiftStats {
   std::size_t neighbour_list_lookups = 0, neighbour_list_hits = 0;
   SiftMethod method = SiftMethod::triangulation;
   // The pairs' lists of N (sift_near.hpp), grid and block paths: gathers into them, and how
-  // many overflowed the list's capacity (and gathered again into a larger one). The block
-  // path counts only the pairs tried outside its side-by-side regions.
+  // many overflowed the list's capacity (and gathered again into a larger one), its strips'
+  // included.
   std::size_t near_list_gathers = 0, near_list_overflows = 0;
 };
 
