@@ -170,11 +170,14 @@ int main(int argc, char** argv) {
   // lightness through the tone metric, and how many dots lie over another ink's.
   for (const std::string& preset : color_presets) {
     const bool cmyk = preset == "cmyk";
+    char delta_e_target[40] = "";
+    if (cmyk)
+      std::snprintf(delta_e_target, sizeof delta_e_target, "mean DE2000 <= %.1f, ", kMaxDeltaE);
     std::printf(
-        "\ncolour, %s preset, %s, 300 dpi; targets: %s overlap <= %.0f%%, and the tone "
-        "targets on the lightness\n",
-        preset.c_str(), cmyk ? "default page" : "page fitted to the photo",
-        cmyk ? "mean DE2000 <= 6.0," : "", 100 * kMaxOverlap);
+        "\ncolour, %s preset, %s, 300 dpi; targets: %soverlap <= %.0f%%, and the tone targets "
+        "on the lightness\n",
+        preset.c_str(), cmyk ? "default page" : "page fitted to the photo", delta_e_target,
+        100 * kMaxOverlap);
     std::printf("%-14s %7s %7s %7s %7s %7s %7s %7s  %-4s %-4s %-4s %6s\n", "photo", "dots", "dE00",
                 "p95", "overlap", "MAE", "bias", "ratio", "dE", "ovl", "tone", "s");
     int color_passed = 0;

@@ -544,8 +544,8 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     deferred_list_.push_back(u);
   }
 
-  // Whether y is within reach of a scan from a sample near a seam of this region (then its
-  // scans are checked with scan_inside).
+  // Whether y is within reach of a scan from a sample near an edge of this strip's guard rows
+  // (then its scans are checked with scan_inside).
   bool near_seam(double y) const {
     const double reach = 6 * rmax_ * (1 + kSeamReach) + 2 * super_ + 2 * block_;
     return (lo_ > 0 && y - double(lo_) * block_ < reach) ||
@@ -618,7 +618,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     return !outside && row_of(y - window) >= lo_ && row_of(y + window) < hi_;
   }
 
-  // A new sample: in this region's range of indices, or appended.
+  // A new sample: in this strip's range of indices, or appended.
   std::uint32_t add_sample(const Sample& s, std::vector<std::uint8_t>& dirty) {
     if (slot_next_ < slot_end_) {
       const std::uint32_t i = slot_next_++;
@@ -627,7 +627,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       dirty[i] = 1;  // and now[i] is 1 already
       return i;
     }
-    if (guarded_) throw std::logic_error("sift: a region made more samples than it had");
+    if (guarded_) throw std::logic_error("sift: a strip made more samples than it had");
     const std::uint32_t i = static_cast<std::uint32_t>(samples_.size());
     samples_.push_back(s);
     alive_.push_back(1);
@@ -655,10 +655,10 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   using Entry = BlockEntry;
   using Disk = BlockNeighbourhood::Disk;
 
-  // A region about to touch what is not its own: scan_inside and near_seam keep this from
+  // A strip about to touch blocks beyond its guard rows: scan_inside and near_seam keep this from
   // happening; checked all the same, as it would be a race.
   [[noreturn]] static void outside() {
-    throw std::logic_error("sift: a region reached beyond its rows");
+    throw std::logic_error("sift: a strip reached beyond its guard rows");
   }
 
   void insert(std::uint32_t i) {
@@ -922,7 +922,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   const SiftOptions& options_;
   Domain domain_;
   Rng rng_;
-  // Shared by the copies that sweep the regions: a copy binds these references to the same
+  // Shared by the copies that sweep the strips: a copy binds these references to the same
   // state and has scratch, random numbers and counters of its own.
   std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();
   detail::HugeVector<Sample>& samples_ = state_->samples;

@@ -102,8 +102,9 @@ struct SiftStats {
 ///    disk covers a sample's centre; counted in SiftStats::hidden_dropped);
 ///  - the output lists the surviving input samples in their input order, then the new points
 ///    in the order they were made; the same input, field and options give the same output,
-///    whatever the number of threads (the block path sweeps a large input as regions side by
-///    side, cut where the input alone decides, see sift_blocks.cpp).
+///    whatever the number of threads (the block path cuts an input of more than a few
+///    thousand samples into strips where the input alone decides, and sweeps every other
+///    strip side by side, see sift_blocks.cpp).
 std::vector<Sample> sift(std::span<const Sample> samples, const SizingField& field,
                          const SiftOptions& options = {}, SiftStats* stats = nullptr);
 
