@@ -1,11 +1,17 @@
 #include "png.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 #include <zlib.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "stipple/renderer/drawing.hpp"
 
@@ -65,8 +71,7 @@ std::string be32(std::uint32_t v) {
 
 }  // namespace
 
-void write(const std::filesystem::path& file, const Header& header,
-           const std::function<void(int y, unsigned char* out)>& row) {
+void write(const std::filesystem::path& file, const Header& header, const BandFunction& band) {
   static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   static constexpr unsigned char kColorType[5] = {0, 0, 4, 2, 6};
   ChunkFile out(file);
@@ -84,36 +89,102 @@ void write(const std::filesystem::path& file, const Header& header,
   out.chunk("pHYs", be32(per_meter) + be32(per_meter) + std::string(1, '\x01'));
   for (const auto& [key, value] : header.text) out.chunk("tEXt", key + std::string(1, '\0') + value);
 
-  z_stream z{};
-  // Gray pages are runs of paper and ink that the run-length strategy finds as well as level 1
-  // does, in less time; colors repeat every 3 or 4 bytes, which only level 1 matches.
+  // The zlib stream: its header (deflate, 32 kB window, level 1 or less: 0x78 0x01), each
+  // band's raw deflate, the Adler-32 of all the rows.
   const int strategy = header.channels == 1 ? Z_RLE : Z_DEFAULT_STRATEGY;
-  if (deflateInit2(&z, 1, Z_DEFLATED, 15, 8, strategy) != Z_OK)
-    throw RenderError("cannot start the PNG compressor");
-  const std::unique_ptr<z_stream, int (*)(z_stream*)> guard(&z, deflateEnd);
   const std::size_t row_bytes = std::size_t(header.width) * header.channels + 1;
-  std::vector<unsigned char> line(row_bytes, 0);  // filter byte 0 (none), then the pixels
-  std::vector<unsigned char> buffer(1 << 18);  // IDAT chunks of 256 kB
-  z.next_out = buffer.data();
-  z.avail_out = uInt(buffer.size());
-  const auto deflate_some = [&](int flush) {
-    const int status = deflate(&z, flush);
-    if (status == Z_STREAM_ERROR) throw RenderError("PNG compression failed");
-    if (z.avail_out == 0 || status == Z_STREAM_END) {
-      out.chunk("IDAT", buffer.data(), buffer.size() - z.avail_out);
-      z.next_out = buffer.data();
-      z.avail_out = uInt(buffer.size());
-    }
-    return status;
+  const int bands = (header.height + band_rows - 1) / band_rows;
+  if (header.width <= 0 || bands <= 0) throw RenderError("cannot write an empty PNG");
+  struct Deflated {
+    std::vector<unsigned char> bytes;
+    uLong adler = 1;
+    std::size_t length = 0;
   };
-  for (int y = 0; y < header.height; ++y) {
-    row(y, line.data() + 1);
-    z.next_in = line.data();
-    z.avail_in = uInt(row_bytes);
-    while (z.avail_in) deflate_some(Z_NO_FLUSH);
-  }
-  while (deflate_some(Z_FINISH) != Z_STREAM_END) {
-  }
+  // Each thread's rows and compressor, kept from band to band.
+  struct Scratch {
+    std::vector<unsigned char> rows;
+    z_stream z{};
+    bool started = false;
+    ~Scratch() {
+      if (started) deflateEnd(&z);
+    }
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  std::vector<unsigned char> pending = {0x78, 0x01};  // bytes not yet in an IDAT chunk
+  uLong adler = adler32(0, nullptr, 0);
+  // Writes `pending` in IDAT chunks of at most 256 kB (all of it when `all`).
+  const auto flush_chunks = [&](bool all) {
+    constexpr std::size_t kChunk = std::size_t(1) << 18;
+    std::size_t at = 0;
+    while (pending.size() - at >= kChunk || (all && at < pending.size())) {
+      const std::size_t n = std::min(kChunk, pending.size() - at);
+      out.chunk("IDAT", pending.data() + at, n);
+      at += n;
+    }
+    pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(at));
+  };
+  int next = 0;
+  const std::size_t tokens =
+      2 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  tbb::parallel_pipeline(
+      tokens,
+      tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order,
+                                  [&](tbb::flow_control& fc) {
+                                    if (next == bands) {
+                                      fc.stop();
+                                      return 0;
+                                    }
+                                    return next++;
+                                  }) &
+          tbb::make_filter<int, std::shared_ptr<Deflated>>(
+              tbb::filter_mode::parallel,
+              [&](int b) {
+                Scratch& s = scratch.local();
+                const int first = b * band_rows, rows = std::min(band_rows, header.height - first);
+                const std::size_t raw = row_bytes * std::size_t(rows);
+                s.rows.resize(raw);
+                // Isolated: while `band` waits for work of its own, this thread takes no other
+                // band, which would reuse its scratch.
+                tbb::this_task_arena::isolate(
+                    [&] { band(first, rows, s.rows.data() + 1, row_bytes); });
+                for (int y = 0; y < rows; ++y) s.rows[row_bytes * std::size_t(y)] = 0;  // filter
+                if (!s.started) {
+                  if (deflateInit2(&s.z, 1, Z_DEFLATED, -15, 8, strategy) != Z_OK)
+                    throw RenderError("cannot start the PNG compressor");
+                  s.started = true;
+                } else if (deflateReset(&s.z) != Z_OK) {
+                  throw RenderError("cannot start the PNG compressor");
+                }
+                auto d = std::make_shared<Deflated>();
+                d->bytes.resize(deflateBound(&s.z, uLong(raw)) + 16);
+                s.z.next_in = s.rows.data();
+                s.z.avail_in = uInt(raw);
+                s.z.next_out = d->bytes.data();
+                s.z.avail_out = uInt(d->bytes.size());
+                const bool last = b + 1 == bands;
+                while (true) {
+                  const int status = deflate(&s.z, last ? Z_FINISH : Z_SYNC_FLUSH);
+                  if (status == Z_STREAM_ERROR) throw RenderError("PNG compression failed");
+                  if (last ? status == Z_STREAM_END : s.z.avail_in == 0 && s.z.avail_out != 0)
+                    break;
+                  const std::size_t used = d->bytes.size() - s.z.avail_out;  // out of room
+                  d->bytes.resize(2 * d->bytes.size());
+                  s.z.next_out = d->bytes.data() + used;
+                  s.z.avail_out = uInt(d->bytes.size() - used);
+                }
+                d->bytes.resize(d->bytes.size() - s.z.avail_out);
+                d->adler = adler32_z(adler32(0, nullptr, 0), s.rows.data(), raw);
+                d->length = raw;
+                return d;
+              }) &
+          tbb::make_filter<std::shared_ptr<Deflated>, void>(
+              tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<Deflated>& d) {
+                pending.insert(pending.end(), d->bytes.begin(), d->bytes.end());
+                adler = adler32_combine(adler, d->adler, z_off_t(d->length));
+                flush_chunks(false);
+              }));
+  for (int shift = 24; shift >= 0; shift -= 8) pending.push_back(std::uint8_t(adler >> shift));
+  flush_chunks(true);
   out.chunk("IEND", nullptr, 0);
   out.close();
 }

@@ -9,6 +9,9 @@
 #include "writer_common.hpp"
 
 #include <cairo.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cctype>
@@ -318,6 +321,16 @@ constexpr int kStrokeMarginRows = 8;
 // coverage of a row does not depend on the rows drawn (raster.hpp), the sub-pixel bands sit
 // at the same rows whatever the band height, and each pixel sees the same dots in the same
 // order. The strokes may differ by a level here and there (writer_common.hpp).
+// A band's dots are drawn a sub-pixel band (kSubpixelBandRows rows) at a time, side by side;
+// bands are drawn into a BandScratch each, so that several threads can draw different bands
+// at once (row(y, scratch) is const).
+struct BandScratch {
+  PixelBuffer pixels;
+  int band = -1;                       // the band drawn into pixels, -1 for none
+  int band_begin = 0, band_end = 0;    // its rows
+  int surface_begin = 0;               // the row of pixels[0]
+};
+
 class BandedRaster {
  public:
   BandedRaster(const Drawing& drawing, const Page& page, const InkGroups& groups, RasterSize size,
@@ -346,25 +359,27 @@ class BandedRaster {
     }
     band_rows_ = std::clamp((band_rows + kSubpixelBandRows - 1) / kSubpixelBandRows, 1, page_rows) *
                  kSubpixelBandRows;
-    pixels_ = pixel_buffer(std::size_t(stride_) *
-                           std::size_t(std::min(size.height, band_rows_ + 2 * kStrokeMarginRows)));
     list_dots();
     list_strokes();
-    if (n_ > 1) {
-      sub_stride_ = std::ptrdiff_t(size.width) * n_ * bytes_;
-      subpixels_.resize(std::size_t(sub_stride_) * kSubpixelBandRows * std::size_t(n_));
-    }
+    if (n_ > 1) sub_stride_ = std::ptrdiff_t(size.width) * n_ * bytes_;
   }
 
+  // Whether the page is one band.
+  bool whole() const { return band_rows_ >= size_.height; }
+  int stride() const { return stride_; }
+
   // Row y's pixels in Cairo's format; y = 0, 1, ... in order (each row at most once).
-  const unsigned char* row(int y) {
-    if (y >= band_end_) draw_band(y / band_rows_);
-    return pixels_.get() + std::ptrdiff_t(y - surface_begin_) * stride_;
+  const unsigned char* row(int y) { return row(y, scratch_); }
+  // Row y's pixels, drawing its band into `scratch` unless it holds that band already.
+  const unsigned char* row(int y, BandScratch& scratch) const {
+    const int band = y / band_rows_;
+    if (scratch.band != band) draw_band(band, scratch);
+    return scratch.pixels.get() + std::ptrdiff_t(y - scratch.surface_begin) * stride_;
   }
 
  private:
-  // Each dot is listed, per ink, in every band of dot_band_rows() its extent touches.
-  int dot_band_rows() const { return n_ > 1 ? kSubpixelBandRows : band_rows_; }
+  // Each dot is listed, per ink, in every sub-pixel band its extent touches.
+  static int dot_band_rows() { return kSubpixelBandRows; }
 
   void list_dots() {
     const int rows = dot_band_rows();
@@ -414,18 +429,24 @@ class BandedRaster {
   // strokes' coverage of the rows at a surface's top edge differs most often from that of the
   // same rows inside the page, so the band's rows are kept away from the edges that the page
   // has not. What the margins receive is thrown away.
-  void draw_band(int band) {
-    band_begin_ = band * band_rows_;
-    const int rows = std::min(band_rows_, size_.height - band_begin_);
-    band_end_ = band_begin_ + rows;
-    surface_begin_ = std::max(0, band_begin_ - kStrokeMarginRows);
-    const int surface_rows = std::min(size_.height, band_end_ + kStrokeMarginRows) - surface_begin_;
+  void draw_band(int band, BandScratch& scratch) const {
+    if (!scratch.pixels) {
+      scratch.pixels = pixel_buffer(
+          std::size_t(stride_) *
+          std::size_t(std::min(size_.height, band_rows_ + 2 * kStrokeMarginRows)));
+    }
+    scratch.band = -1;  // until drawn
+    const int band_begin = band * band_rows_;
+    const int rows = std::min(band_rows_, size_.height - band_begin);
+    const int band_end = band_begin + rows;
+    const int surface_begin = std::max(0, band_begin - kStrokeMarginRows);
+    const int surface_rows = std::min(size_.height, band_end + kStrokeMarginRows) - surface_begin;
+    unsigned char* const pixels = scratch.pixels.get();
     std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-        cairo_image_surface_create_for_data(pixels_.get(), format_, size_.width, surface_rows,
-                                            stride_),
+        cairo_image_surface_create_for_data(pixels, format_, size_.width, surface_rows, stride_),
         cairo_surface_destroy);
     check_cairo(cairo_surface_status(surface.get()), "cannot create the raster");
-    cairo_surface_set_device_offset(surface.get(), 0, -surface_begin_);
+    cairo_surface_set_device_offset(surface.get(), 0, -surface_begin);
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
                                                           cairo_destroy);
     // One color: coverage only, the paper is blended in when the rows are converted.
@@ -438,7 +459,7 @@ class BandedRaster {
       }
     };
     if (one_color_ || page_.transparent_paper) {
-      std::memset(pixels_.get(), 0, std::size_t(stride_) * std::size_t(surface_rows));
+      std::memset(pixels, 0, std::size_t(stride_) * std::size_t(surface_rows));
     } else {
       set_color(cr.get(), page_.paper);
       cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
@@ -446,7 +467,8 @@ class BandedRaster {
       cairo_set_operator(cr.get(), CAIRO_OPERATOR_OVER);
     }
     cairo_surface_flush(surface.get());
-    draw_band_dots(band, rows);
+    draw_band_dots(pixels + std::ptrdiff_t(band_begin - surface_begin) * stride_, band_begin,
+                   band_end);
     cairo_surface_mark_dirty(surface.get());
     // The edges: Cairo, on top of the dots as in the other formats.
     const std::vector<std::size_t>& strokes = strokes_[std::size_t(band)];
@@ -469,54 +491,62 @@ class BandedRaster {
     }
     check_cairo(cairo_status(cr.get()), "cannot draw");
     cairo_surface_flush(surface.get());
+    scratch.band = band;
+    scratch.band_begin = band_begin;
+    scratch.band_end = band_end;
+    scratch.surface_begin = surface_begin;
   }
 
-  // The band's dots. Small dots (n_ > 1) are drawn at n x n sub-pixels a sub-pixel band at a
-  // time, each sub-pixel starting as its pixel, and each pixel becomes the mean of its
-  // sub-pixels.
-  void draw_band_dots(int band, int rows) {
-    const Canvas canvas{pixels_.get() + std::ptrdiff_t(band_begin_ - surface_begin_) * stride_,
-                        stride_,
-                        size_.width,
-                        rows,
-                        bytes_,
-                        band_begin_};
+  // The dots of the rows [begin, end) (a band, whose first row is at `pixels`), a sub-pixel
+  // band at a time, side by side. Small dots (n_ > 1) are drawn at n x n sub-pixels, each
+  // sub-pixel starting as its pixel, and each pixel becomes the mean of its sub-pixels.
+  void draw_band_dots(unsigned char* pixels, int begin, int end) const {
+    const int first = begin / kSubpixelBandRows;
+    const int count = (end - begin + kSubpixelBandRows - 1) / kSubpixelBandRows;
+    // Isolated, so that a caller's thread-local scratch is not taken over meanwhile.
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(first, first + count, [&](int b) {
+        const int y0 = b * kSubpixelBandRows, rows = std::min(kSubpixelBandRows, end - y0);
+        draw_subband_dots(pixels + std::ptrdiff_t(y0 - begin) * stride_, y0, rows);
+      });
+    });
+  }
+
+  // The dots of the sub-pixel band of `rows` rows from row y0 (at `band_pixels`).
+  void draw_subband_dots(unsigned char* band_pixels, int y0, int rows) const {
+    const auto& listed = dots_[std::size_t(y0 / kSubpixelBandRows)];
+    const auto dots_of = [&](std::size_t k) { return std::span<const std::size_t>(listed[k]); };
     if (n_ == 1) {
-      const auto& listed = dots_[std::size_t(band)];
-      draw_dots(canvas, drawing_, groups_, scale_, ox_, oy_,
-                [&](std::size_t k) { return std::span<const std::size_t>(listed[k]); });
+      const Canvas canvas{band_pixels, stride_, size_.width, rows, bytes_, y0};
+      draw_dots(canvas, drawing_, groups_, scale_, ox_, oy_, dots_of);
       return;
     }
     const int n = n_, bytes = bytes_, width = size_.width;
     const std::ptrdiff_t sub_stride = sub_stride_;
     const int area = n * n;
-    for (int y0 = band_begin_; y0 < band_end_; y0 += kSubpixelBandRows) {
-      const int sub_rows = std::min(kSubpixelBandRows, band_end_ - y0);
-      unsigned char* const band_pixels = canvas.data + std::ptrdiff_t(y0 - band_begin_) * stride_;
-      const Canvas sub{subpixels_.data(), sub_stride, width * n, sub_rows * n, bytes};
-      for (int y = 0; y < sub_rows; ++y) {  // every sub-pixel starts as its pixel
-        const unsigned char* in = band_pixels + std::ptrdiff_t(y) * stride_;
-        unsigned char* out = subpixels_.data() + std::ptrdiff_t(y) * n * sub_stride;
-        for (int x = 0; x < width; ++x)
-          for (int i = 0; i < n; ++i)
-            std::memcpy(out + (std::ptrdiff_t(x) * n + i) * bytes, in + std::ptrdiff_t(x) * bytes,
-                        std::size_t(bytes));
-        for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
-      }
-      const auto& listed = dots_[std::size_t(y0 / kSubpixelBandRows)];
-      draw_dots(sub, drawing_, groups_, scale_ * n, ox_ * n, (oy_ - y0) * n,
-                [&](std::size_t k) { return std::span<const std::size_t>(listed[k]); });
-      for (int y = 0; y < sub_rows; ++y) {
-        unsigned char* out = band_pixels + std::ptrdiff_t(y) * stride_;
-        const unsigned char* in = subpixels_.data() + std::ptrdiff_t(y) * n * sub_stride;
-        for (int x = 0; x < width; ++x) {
-          for (int c = 0; c < bytes; ++c) {
-            unsigned sum = 0;
-            for (int j = 0; j < n; ++j)
-              for (int i = 0; i < n; ++i)
-                sum += in[j * sub_stride + (std::ptrdiff_t(x) * n + i) * bytes + c];
-            out[std::ptrdiff_t(x) * bytes + c] = std::uint8_t((sum + area / 2) / area);
-          }
+    std::vector<unsigned char>& subpixels = subpixels_.local();
+    subpixels.resize(std::size_t(sub_stride) * kSubpixelBandRows * std::size_t(n));
+    const Canvas sub{subpixels.data(), sub_stride, width * n, rows * n, bytes};
+    for (int y = 0; y < rows; ++y) {  // every sub-pixel starts as its pixel
+      const unsigned char* in = band_pixels + std::ptrdiff_t(y) * stride_;
+      unsigned char* out = subpixels.data() + std::ptrdiff_t(y) * n * sub_stride;
+      for (int x = 0; x < width; ++x)
+        for (int i = 0; i < n; ++i)
+          std::memcpy(out + (std::ptrdiff_t(x) * n + i) * bytes, in + std::ptrdiff_t(x) * bytes,
+                      std::size_t(bytes));
+      for (int j = 1; j < n; ++j) std::memcpy(out + j * sub_stride, out, std::size_t(sub_stride));
+    }
+    draw_dots(sub, drawing_, groups_, scale_ * n, ox_ * n, (oy_ - y0) * n, dots_of);
+    for (int y = 0; y < rows; ++y) {
+      unsigned char* out = band_pixels + std::ptrdiff_t(y) * stride_;
+      const unsigned char* in = subpixels.data() + std::ptrdiff_t(y) * n * sub_stride;
+      for (int x = 0; x < width; ++x) {
+        for (int c = 0; c < bytes; ++c) {
+          unsigned sum = 0;
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+              sum += in[j * sub_stride + (std::ptrdiff_t(x) * n + i) * bytes + c];
+          out[std::ptrdiff_t(x) * bytes + c] = std::uint8_t((sum + area / 2) / area);
         }
       }
     }
@@ -534,13 +564,12 @@ class BandedRaster {
   const double px_per_mm_, scale_, ox_, oy_;
   const int n_;  // sub-pixels per pixel side (dot_supersample)
   int band_rows_ = kSubpixelBandRows;
-  PixelBuffer pixels_;
-  std::vector<std::vector<std::vector<std::size_t>>> dots_;  // [dot band][ink] -> dots
+  std::vector<std::vector<std::vector<std::size_t>>> dots_;  // [sub-pixel band][ink] -> dots
   std::vector<std::vector<std::size_t>> strokes_;            // [band] -> polylines
   std::ptrdiff_t sub_stride_ = 0;
-  std::vector<unsigned char> subpixels_;
-  int band_begin_ = 0, band_end_ = 0;  // the band's rows
-  int surface_begin_ = 0;              // the row of pixels_[0]
+  // Each thread's sub-pixels (n_ > 1), a sub-pixel band's.
+  mutable tbb::enumerable_thread_specific<std::vector<unsigned char>> subpixels_;
+  BandScratch scratch_;  // row(y)'s
 };
 
 }  // namespace
@@ -597,9 +626,8 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
       if (transparent) lut[color_channels][a] = std::uint8_t(a);
     }
   }
-  // Row y of the output, width * channels bytes; y = 0, 1, ... in order.
-  const auto convert_row = [&](int y, unsigned char* out) {
-    const unsigned char* in = raster.row(y);
+  // A row of the output, width * channels bytes, from the raster's row `in`.
+  const auto convert_row = [&](const unsigned char* in, unsigned char* out) {
     if (one_color) {
       if (channels == 1) {
         for (int x = 0; x < size.width; ++x) out[x] = lut[0][in[x]];
@@ -636,14 +664,26 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
       if (key != "Software" && key != "oiio:ColorSpace") header.text.emplace_back(key, value);
     header.text.emplace_back("oiio:ColorSpace", "sRGB");
     header.text.emplace_back("Software", "stipple");
-    png::write(file, header, convert_row);
+    // Bands side by side: from the page drawn whole once, or each drawn by its thread.
+    const unsigned char* const page_rows = raster.whole() ? raster.row(0) : nullptr;
+    tbb::enumerable_thread_specific<BandScratch> scratch;
+    png::write(file, header,
+               [&](int first, int rows, unsigned char* out, std::size_t stride) {
+                 for (int i = 0; i < rows; ++i) {
+                   const int y = first + i;
+                   const unsigned char* in =
+                       page_rows ? page_rows + std::ptrdiff_t(y) * raster.stride()
+                                 : raster.row(y, scratch.local());
+                   convert_row(in, out + std::size_t(i) * stride);
+                 }
+               });
     return;
   }
 
   // OpenImageIO takes the whole raster.
   std::vector<unsigned char> pixels(std::size_t(size.width) * size.height * channels);
   for (int y = 0; y < size.height; ++y)
-    convert_row(y, pixels.data() + std::size_t(y) * size.width * channels);
+    convert_row(raster.row(y), pixels.data() + std::size_t(y) * size.width * channels);
 
   imageio::RasterFile file_pixels;
   file_pixels.width = size.width;

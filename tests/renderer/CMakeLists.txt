@@ -12,6 +12,8 @@ stipple_add_gtest(gcode_test.cpp LIBS stipple::renderer)
 # Inkscape reads the per-ink layers of the SVG (skipped without inkscape).
 stipple_add_gtest(inkscape_test.cpp LIBS stipple::renderer)
 # The raster writer's bands (renderer/src/writer_common.hpp): the same bytes as a page drawn
-# whole, bounded memory.
-stipple_add_gtest(banded_raster_test.cpp LIBS stipple::renderer OpenImageIO::OpenImageIO)
+# whole, bounded memory, and PNG bands deflated side by side (renderer/src/png.hpp).
+find_package(ZLIB REQUIRED)
+stipple_add_gtest(banded_raster_test.cpp LIBS stipple::renderer OpenImageIO::OpenImageIO TBB::tbb
+                                            ZLIB::ZLIB)
 target_include_directories(renderer_banded_raster_test PRIVATE ${CMAKE_SOURCE_DIR}/renderer/src)

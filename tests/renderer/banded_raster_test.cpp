@@ -6,6 +6,8 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 
 #include "stipple/renderer/writers.hpp"
 #include "test_support.hpp"
+#include "png.hpp"
 #include "writer_common.hpp"
 
 namespace stipple::renderer {
@@ -177,6 +180,59 @@ TEST(BandedRaster, TiffHasThePixelsOfThePageDrawnWhole) {
   const std::vector<unsigned char> whole = samples(dir / "whole.tif");
   EXPECT_GT(whole.size(), 100'000u);
   EXPECT_TRUE(samples(dir / "banded.tif") == whole);
+}
+
+// The IDAT chunks of a PNG, joined: its zlib stream.
+std::string idat_stream(const std::string& png) {
+  std::string stream;
+  for (std::size_t at = 8; at + 12 <= png.size();) {
+    const std::size_t length = std::size_t(std::uint8_t(png[at])) << 24 |
+                               std::size_t(std::uint8_t(png[at + 1])) << 16 |
+                               std::size_t(std::uint8_t(png[at + 2])) << 8 |
+                               std::size_t(std::uint8_t(png[at + 3]));
+    if (png.compare(at + 4, 4, "IDAT") == 0) stream += png.substr(at + 8, length);
+    at += 12 + length;
+  }
+  return stream;
+}
+
+// The PNG's bands are drawn and deflated side by side (png.hpp): the same bytes at any number
+// of threads, whether the page is drawn whole or in bands, and one zlib stream that inflates,
+// its Adler-32 checked, to exactly the page's rows, each unfiltered.
+TEST(BandedRaster, PngHasTheSameBytesAtAnyThreadCount) {
+  TempDir dir;
+  for (const Variant& v : {kVariants[0], kVariants[3], kVariants[4]}) {
+    SCOPED_TRACE(v.name);
+    Drawing d = tall_drawing(v.radius, v.inks);
+    d.shape = v.shape;
+    const Page page = tall_page(v);
+    const RasterSize size = raster_size(page);
+    ASSERT_GT(size.height, 10 * png::band_rows);
+    for (const int rows : {1 << 30, 64}) {
+      std::string first;
+      for (const int threads : {1, 2, 4}) {
+        const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                        std::size_t(threads));
+        detail::write_raster(d, page, dir / "page.png", rows);
+        const std::string bytes = read_file(dir / "page.png");
+        if (first.empty()) {
+          first = bytes;
+        } else {
+          EXPECT_TRUE(bytes == first) << threads << " threads, " << rows << " rows a band";
+        }
+      }
+      const std::string stream = idat_stream(first);
+      const int channels = v.inks == 1 && !v.transparent ? 1 : v.transparent ? 4 : 3;
+      const std::size_t row_bytes = 1 + std::size_t(size.width) * std::size_t(channels);
+      std::vector<unsigned char> raw(row_bytes * std::size_t(size.height) + 1);
+      uLongf length = uLongf(raw.size());
+      ASSERT_EQ(uncompress(raw.data(), &length, reinterpret_cast<const Bytef*>(stream.data()),
+                           uLong(stream.size())),
+                Z_OK);
+      ASSERT_EQ(length, row_bytes * std::size_t(size.height));
+      for (int y = 0; y < size.height; ++y) ASSERT_EQ(raw[row_bytes * std::size_t(y)], 0) << y;
+    }
+  }
 }
 
 long peak_resident_kb() {
