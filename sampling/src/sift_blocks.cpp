@@ -186,20 +186,27 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     alive_.reserve(samples_.capacity());
     alive_.assign(samples_.size(), 1);
     // The block lists row by row, side by side: each block gets its samples in index order, as
-    // insert() one after the other would give, and the superblock bounds follow.
+    // insert() one after the other would give, and the superblock bounds follow. The lists are
+    // allocated first, on this thread: with the command's one heap arena (app/memory_policy),
+    // threads allocating at once wait for each other, each allocation in new memory faulting
+    // in a page while holding the arena's lock (a tenth of camera.png's sift when side by side).
     std::vector<std::uint32_t> row_start(rows_ + 1, 0), order(samples_.size());
-    for (const Sample& s : samples_) ++row_start[row_of(s.y) + 1];
+    {
+      std::vector<std::uint32_t> count(blocks_.size(), 0);
+      for (const Sample& s : samples_) {
+        ++row_start[row_of(s.y) + 1];
+        ++count[cell_of(s.x, s.y)];
+      }
+      for (std::size_t b = 0; b < blocks_.size(); ++b) {
+        if (count[b]) blocks_[b].reserve(count[b]);
+      }
+    }
     for (std::size_t cy = 0; cy < rows_; ++cy) row_start[cy + 1] += row_start[cy];
     {
       std::vector<std::uint32_t> at(row_start.begin(), row_start.end() - 1);
       for (std::uint32_t i = 0; i < samples_.size(); ++i) order[at[row_of(samples_[i].y)]++] = i;
     }
     tbb::parallel_for(std::size_t(0), rows_, [&](std::size_t cy) {
-      std::vector<std::uint32_t> count(columns_, 0);
-      for (std::uint32_t k = row_start[cy]; k < row_start[cy + 1]; ++k) {
-        ++count[column_of(samples_[order[k]].x)];
-      }
-      for (std::size_t cx = 0; cx < columns_; ++cx) blocks_[cy * columns_ + cx].reserve(count[cx]);
       for (std::uint32_t k = row_start[cy]; k < row_start[cy + 1]; ++k) {
         const std::uint32_t i = order[k];
         const Sample& s = samples_[i];
