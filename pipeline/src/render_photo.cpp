@@ -127,8 +127,15 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
   const double rmin = rmin_pixels(s, gray.width, gray.height, result.page);
   result.rmin = rmin;
   // The edges need only the photo: they are traced on a thread of their own while the
-  // field is made and sampled and sifted.
-  std::future<std::vector<sizing::Polyline>> edges;
+  // field is made and sampled and sifted, and so is their coverage of the photo's pixels,
+  // which the dots give way to when they ink cells (colour styles and ink per cell).
+  struct Edges {
+    std::vector<sizing::Polyline> strokes;
+    std::vector<float> coverage;  // empty when not needed or there are no strokes
+  };
+  const bool edge_coverage = rgb || ink_per_cell(style);
+  const double stroke_width = stroke_width_per_rmin * rmin;
+  std::future<Edges> edges;
   if (style.edges.enabled) {
     sizing::EdgeOptions detector = edge_options(style);
     // The fraction of the diagonal is the same in the working image as in the photo.
@@ -136,8 +143,13 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
         std::min(1.0, edge_min_length_scale(style) * rmin / std::hypot(gray.width, gray.height));
     // Half the stroke's width: the stroke then lies on the dark side of the edge.
     if (style.edges.dark_side) detector.dark_side_offset = 0.5 * stroke_width_per_rmin * rmin;
-    edges = std::async(std::launch::async,
-                       [&gray, detector] { return sizing::detect_edges(gray, detector); });
+    edges = std::async(std::launch::async, [&gray, detector, edge_coverage, stroke_width] {
+      Edges e{sizing::detect_edges(gray, detector), {}};
+      if (edge_coverage && !e.strokes.empty()) {
+        e.coverage = sizing::stroke_coverage(e.strokes, stroke_width, gray.width, gray.height);
+      }
+      return e;
+    });
   }
   // A colour style: one coverage map per ink (sizing/separation.hpp), and per ink its own
   // field, sample and sifting, with its own seed.
@@ -181,10 +193,13 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
   renderer::Drawing& drawing = result.drawing;
   drawing.width = gray.width;
   drawing.height = gray.height;
-  drawing.stroke_width = stroke_width_per_rmin * rmin;
+  drawing.stroke_width = stroke_width;
+  std::vector<float> strokes;  // their coverage, when edge_coverage
   if (edges.valid()) {
     progress.stage("edges");
-    for (auto& stroke : edges.get()) drawing.strokes.push_back(std::move(stroke));
+    Edges e = edges.get();
+    for (auto& stroke : e.strokes) drawing.strokes.push_back(std::move(stroke));
+    strokes = std::move(e.coverage);
   }
   drawing.shape = dot_shape(style);
   drawing.inks = {renderer::Ink{"dots", to_color(style.dots.color)}};
@@ -196,11 +211,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
     drawing.overprint = style.colors.mixing == styles::Mixing::overprint;
     for (const styles::Ink& ink : style.colors.inks)
       drawing.inks.push_back({ink.name, to_color(ink.color)});
-    // The strokes' coverage, once for all inks.
-    const std::vector<float> strokes =
-        drawing.strokes.empty() ? std::vector<float>{}
-                                : sizing::stroke_coverage(drawing.strokes, drawing.stroke_width,
-                                                          gray.width, gray.height);
+    // The strokes' coverage (from the edges' thread), once for all inks.
     std::size_t begin = 0;
     for (std::size_t k = 0; k < coverage.size(); ++k) {
       // Each ink prints its own coverage, less what the strokes already print.
@@ -218,7 +229,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
                                  std::vector<float>(encoded.values.size())};
     for (std::size_t i = 0; i < darkness.values.size(); ++i)
       darkness.values[i] = std::clamp(1.0f - encoded.values[i], 0.0f, 1.0f);
-    sizing::give_way_to_strokes(darkness, drawing.strokes, drawing.stroke_width);
+    if (!strokes.empty()) sizing::give_way_to_strokes(darkness, strokes);
     add_ink_dots(drawing, result.samples, darkness, 0);
   } else {
     const double scale = dot_scale(style), size_by_tone = style.dots.size_by_tone;
