@@ -6,10 +6,10 @@
 #include <zlib.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -89,16 +89,28 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
   out.chunk("pHYs", be32(per_meter) + be32(per_meter) + std::string(1, '\x01'));
   for (const auto& [key, value] : header.text) out.chunk("tEXt", key + std::string(1, '\0') + value);
 
-  // The zlib stream: its header (deflate, 32 kB window, level 1 or less: 0x78 0x01), each
-  // band's raw deflate, the Adler-32 of all the rows.
+  // The zlib stream, a band an IDAT chunk: its header (deflate, 32 kB window, level 1 or
+  // less: 0x78 0x01) before the first band's raw deflate, the Adler-32 of all the rows after
+  // the last one's. Gray pages are runs of paper and ink that the run-length strategy finds as
+  // well as level 1 does, in less time; colors repeat every 3 or 4 bytes, which only level 1
+  // matches.
   const int strategy = header.channels == 1 ? Z_RLE : Z_DEFAULT_STRATEGY;
   const std::size_t row_bytes = std::size_t(header.width) * header.channels + 1;
   const int bands = (header.height + band_rows - 1) / band_rows;
   if (header.width <= 0 || bands <= 0) throw RenderError("cannot write an empty PNG");
+  // A band's chunk data (uninitialized until written: a band of a poster is megabytes).
   struct Deflated {
-    std::vector<unsigned char> bytes;
+    std::unique_ptr<unsigned char[]> data;
+    std::size_t size = 0, capacity = 0;
     uLong adler = 1;
-    std::size_t length = 0;
+    std::size_t length = 0;  // of the rows
+    bool last = false;       // the stream's last band
+    void grow(std::size_t bytes) {
+      auto more = std::make_unique_for_overwrite<unsigned char[]>(bytes);
+      if (size) std::memcpy(more.get(), data.get(), size);
+      data = std::move(more);
+      capacity = bytes;
+    }
   };
   // Each thread's rows and compressor, kept from band to band.
   struct Scratch {
@@ -110,19 +122,48 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
     }
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
-  std::vector<unsigned char> pending = {0x78, 0x01};  // bytes not yet in an IDAT chunk
-  uLong adler = adler32(0, nullptr, 0);
-  // Writes `pending` in IDAT chunks of at most 256 kB (all of it when `all`).
-  const auto flush_chunks = [&](bool all) {
-    constexpr std::size_t kChunk = std::size_t(1) << 18;
-    std::size_t at = 0;
-    while (pending.size() - at >= kChunk || (all && at < pending.size())) {
-      const std::size_t n = std::min(kChunk, pending.size() - at);
-      out.chunk("IDAT", pending.data() + at, n);
-      at += n;
+  const auto deflate_band = [&](int b) {
+    Scratch& s = scratch.local();
+    const int first = b * band_rows, rows = std::min(band_rows, header.height - first);
+    const std::size_t raw = row_bytes * std::size_t(rows);
+    s.rows.resize(raw);
+    // Isolated: while `band` waits for work of its own, this thread takes no other band,
+    // which would reuse its scratch.
+    tbb::this_task_arena::isolate([&] { band(first, rows, s.rows.data() + 1, row_bytes); });
+    for (int y = 0; y < rows; ++y) s.rows[row_bytes * std::size_t(y)] = 0;  // filter: none
+    if (!s.started) {
+      if (deflateInit2(&s.z, 1, Z_DEFLATED, -15, 8, strategy) != Z_OK)
+        throw RenderError("cannot start the PNG compressor");
+      s.started = true;
+    } else if (deflateReset(&s.z) != Z_OK) {
+      throw RenderError("cannot start the PNG compressor");
     }
-    pending.erase(pending.begin(), pending.begin() + std::ptrdiff_t(at));
+    auto d = std::make_unique<Deflated>();
+    const bool last = b + 1 == bands;
+    // Room for the stream's header and trailer, and the flush's empty block.
+    d->grow(std::size_t(deflateBound(&s.z, uLong(raw))) + 16);
+    if (b == 0) {
+      d->data[0] = 0x78;
+      d->data[1] = 0x01;
+      d->size = 2;
+    }
+    s.z.next_in = s.rows.data();
+    s.z.avail_in = uInt(raw);
+    while (true) {
+      s.z.next_out = d->data.get() + d->size;
+      s.z.avail_out = uInt(d->capacity - 4 - d->size);  // 4: the trailer's room
+      const int status = deflate(&s.z, last ? Z_FINISH : Z_SYNC_FLUSH);
+      if (status == Z_STREAM_ERROR) throw RenderError("PNG compression failed");
+      d->size = d->capacity - 4 - s.z.avail_out;
+      if (last ? status == Z_STREAM_END : s.z.avail_in == 0 && s.z.avail_out != 0) break;
+      d->grow(2 * d->capacity);  // out of room
+    }
+    d->adler = adler32_z(adler32(0, nullptr, 0), s.rows.data(), raw);
+    d->length = raw;
+    d->last = last;
+    return d;
   };
+  uLong adler = adler32(0, nullptr, 0);
   int next = 0;
   const std::size_t tokens =
       2 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
@@ -138,53 +179,16 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
                                   }) &
           tbb::make_filter<int, std::shared_ptr<Deflated>>(
               tbb::filter_mode::parallel,
-              [&](int b) {
-                Scratch& s = scratch.local();
-                const int first = b * band_rows, rows = std::min(band_rows, header.height - first);
-                const std::size_t raw = row_bytes * std::size_t(rows);
-                s.rows.resize(raw);
-                // Isolated: while `band` waits for work of its own, this thread takes no other
-                // band, which would reuse its scratch.
-                tbb::this_task_arena::isolate(
-                    [&] { band(first, rows, s.rows.data() + 1, row_bytes); });
-                for (int y = 0; y < rows; ++y) s.rows[row_bytes * std::size_t(y)] = 0;  // filter
-                if (!s.started) {
-                  if (deflateInit2(&s.z, 1, Z_DEFLATED, -15, 8, strategy) != Z_OK)
-                    throw RenderError("cannot start the PNG compressor");
-                  s.started = true;
-                } else if (deflateReset(&s.z) != Z_OK) {
-                  throw RenderError("cannot start the PNG compressor");
-                }
-                auto d = std::make_shared<Deflated>();
-                d->bytes.resize(deflateBound(&s.z, uLong(raw)) + 16);
-                s.z.next_in = s.rows.data();
-                s.z.avail_in = uInt(raw);
-                s.z.next_out = d->bytes.data();
-                s.z.avail_out = uInt(d->bytes.size());
-                const bool last = b + 1 == bands;
-                while (true) {
-                  const int status = deflate(&s.z, last ? Z_FINISH : Z_SYNC_FLUSH);
-                  if (status == Z_STREAM_ERROR) throw RenderError("PNG compression failed");
-                  if (last ? status == Z_STREAM_END : s.z.avail_in == 0 && s.z.avail_out != 0)
-                    break;
-                  const std::size_t used = d->bytes.size() - s.z.avail_out;  // out of room
-                  d->bytes.resize(2 * d->bytes.size());
-                  s.z.next_out = d->bytes.data() + used;
-                  s.z.avail_out = uInt(d->bytes.size() - used);
-                }
-                d->bytes.resize(d->bytes.size() - s.z.avail_out);
-                d->adler = adler32_z(adler32(0, nullptr, 0), s.rows.data(), raw);
-                d->length = raw;
-                return d;
-              }) &
+              [&](int b) { return std::shared_ptr<Deflated>(deflate_band(b)); }) &
           tbb::make_filter<std::shared_ptr<Deflated>, void>(
               tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<Deflated>& d) {
-                pending.insert(pending.end(), d->bytes.begin(), d->bytes.end());
                 adler = adler32_combine(adler, d->adler, z_off_t(d->length));
-                flush_chunks(false);
+                if (d->last) {  // the trailer, big-endian, in the room kept for it
+                  for (int shift = 24; shift >= 0; shift -= 8)
+                    d->data[d->size++] = static_cast<unsigned char>(adler >> shift);
+                }
+                out.chunk("IDAT", d->data.get(), d->size);
               }));
-  for (int shift = 24; shift >= 0; shift -= 8) pending.push_back(std::uint8_t(adler >> shift));
-  flush_chunks(true);
   out.chunk("IEND", nullptr, 0);
   out.close();
 }
