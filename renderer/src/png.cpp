@@ -1,5 +1,6 @@
 #include "png.hpp"
 
+#include <tbb/concurrent_queue.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "stipple/renderer/drawing.hpp"
@@ -122,6 +124,17 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
     }
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
+  // The bands' buffers, reused: no more than the pipeline has bands in flight (a new buffer a
+  // band would keep a freed one per band in a sanitizer's quarantine, and fault in new pages).
+  std::mutex made_mutex;
+  std::vector<std::unique_ptr<Deflated>> made;
+  tbb::concurrent_queue<Deflated*> spare;
+  const auto take_buffer = [&]() -> Deflated* {
+    Deflated* d = nullptr;
+    if (spare.try_pop(d)) return d;
+    const std::lock_guard<std::mutex> lock(made_mutex);
+    return made.emplace_back(std::make_unique<Deflated>()).get();
+  };
   const auto deflate_band = [&](int b) {
     Scratch& s = scratch.local();
     const int first = b * band_rows, rows = std::min(band_rows, header.height - first);
@@ -138,10 +151,12 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
     } else if (deflateReset(&s.z) != Z_OK) {
       throw RenderError("cannot start the PNG compressor");
     }
-    auto d = std::make_unique<Deflated>();
+    Deflated* const d = take_buffer();
     const bool last = b + 1 == bands;
     // Room for the stream's header and trailer, and the flush's empty block.
-    d->grow(std::size_t(deflateBound(&s.z, uLong(raw))) + 16);
+    d->size = 0;
+    const std::size_t bound = std::size_t(deflateBound(&s.z, uLong(raw))) + 16;
+    if (d->capacity < bound) d->grow(bound);
     if (b == 0) {
       d->data[0] = 0x78;
       d->data[1] = 0x01;
@@ -177,17 +192,16 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
                                     }
                                     return next++;
                                   }) &
-          tbb::make_filter<int, std::shared_ptr<Deflated>>(
-              tbb::filter_mode::parallel,
-              [&](int b) { return std::shared_ptr<Deflated>(deflate_band(b)); }) &
-          tbb::make_filter<std::shared_ptr<Deflated>, void>(
-              tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<Deflated>& d) {
+          tbb::make_filter<int, Deflated*>(tbb::filter_mode::parallel, deflate_band) &
+          tbb::make_filter<Deflated*, void>(
+              tbb::filter_mode::serial_in_order, [&](Deflated* d) {
                 adler = adler32_combine(adler, d->adler, z_off_t(d->length));
                 if (d->last) {  // the trailer, big-endian, in the room kept for it
                   for (int shift = 24; shift >= 0; shift -= 8)
                     d->data[d->size++] = static_cast<unsigned char>(adler >> shift);
                 }
                 out.chunk("IDAT", d->data.get(), d->size);
+                spare.push(d);
               }));
   out.chunk("IEND", nullptr, 0);
   out.close();
