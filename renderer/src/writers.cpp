@@ -313,24 +313,25 @@ constexpr int kSubpixelBandRows = 64;
 // The rows drawn above and below a band for its strokes (BandedRaster::draw_band).
 constexpr int kStrokeMarginRows = 8;
 
+// The pixels of one band, as BandedRaster::row(y, scratch) draws them.
+struct BandScratch {
+  PixelBuffer pixels;
+  int band = -1;                     // the band drawn into pixels, -1 for none
+  int band_begin = 0, band_end = 0;  // its rows
+  int surface_begin = 0;             // the row of pixels[0]
+};
+
 // A page's raster in Cairo's pixels, made a band of rows at a time, top to bottom: the paper,
 // the dots (raster.hpp, straight into the pixels: `one_color`, A8 coverage; otherwise RGB24 or
 // ARGB32 colors), then the edges by Cairo, each band through an image surface whose device
-// offset puts it at its rows. The memory is one band (plus, for small dots, one band of
-// sub-pixels), not the page. The dots of every row are those of the page drawn whole: a dot's
-// coverage of a row does not depend on the rows drawn (raster.hpp), the sub-pixel bands sit
-// at the same rows whatever the band height, and each pixel sees the same dots in the same
-// order. The strokes may differ by a level here and there (writer_common.hpp).
-// A band's dots are drawn a sub-pixel band (kSubpixelBandRows rows) at a time, side by side;
-// bands are drawn into a BandScratch each, so that several threads can draw different bands
-// at once (row(y, scratch) is const).
-struct BandScratch {
-  PixelBuffer pixels;
-  int band = -1;                       // the band drawn into pixels, -1 for none
-  int band_begin = 0, band_end = 0;    // its rows
-  int surface_begin = 0;               // the row of pixels[0]
-};
-
+// offset puts it at its rows. The memory is a band per thread drawing one (plus, for small
+// dots, a sub-pixel band per thread), not the page. The dots of every row are those of the
+// page drawn whole: a dot's coverage of a row does not depend on the rows drawn (raster.hpp),
+// the sub-pixel bands sit at the same rows whatever the band height, and each pixel sees the
+// same dots in the same order. The strokes may differ by a level here and there
+// (writer_common.hpp). A band's dots are drawn a sub-pixel band (kSubpixelBandRows rows) at a
+// time, side by side; each band is drawn into a BandScratch, so that several threads can draw
+// different bands at once (row(y, scratch) is const).
 class BandedRaster {
  public:
   BandedRaster(const Drawing& drawing, const Page& page, const InkGroups& groups, RasterSize size,
