@@ -89,7 +89,8 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
   out.chunk("cHRM", chrm);
   const auto per_meter = std::uint32_t(std::lround(header.dpi / 0.0254));
   out.chunk("pHYs", be32(per_meter) + be32(per_meter) + std::string(1, '\x01'));
-  for (const auto& [key, value] : header.text) out.chunk("tEXt", key + std::string(1, '\0') + value);
+  for (const auto& [key, value] : header.text)
+    out.chunk("tEXt", key + std::string(1, '\0') + value);
 
   // The zlib stream, a band an IDAT chunk: its header (deflate, 32 kB window, level 1 or
   // less: 0x78 0x01) before the first band's raw deflate, the Adler-32 of all the rows after
@@ -180,8 +181,7 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
   };
   uLong adler = adler32(0, nullptr, 0);
   int next = 0;
-  const std::size_t tokens =
-      2 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t tokens = 2 * std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
   tbb::parallel_pipeline(
       tokens,
       tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order,
@@ -193,16 +193,15 @@ void write(const std::filesystem::path& file, const Header& header, const BandFu
                                     return next++;
                                   }) &
           tbb::make_filter<int, Deflated*>(tbb::filter_mode::parallel, deflate_band) &
-          tbb::make_filter<Deflated*, void>(
-              tbb::filter_mode::serial_in_order, [&](Deflated* d) {
-                adler = adler32_combine(adler, d->adler, z_off_t(d->length));
-                if (d->last) {  // the trailer, big-endian, in the room kept for it
-                  for (int shift = 24; shift >= 0; shift -= 8)
-                    d->data[d->size++] = static_cast<unsigned char>(adler >> shift);
-                }
-                out.chunk("IDAT", d->data.get(), d->size);
-                spare.push(d);
-              }));
+          tbb::make_filter<Deflated*, void>(tbb::filter_mode::serial_in_order, [&](Deflated* d) {
+            adler = adler32_combine(adler, d->adler, z_off_t(d->length));
+            if (d->last) {  // the trailer, big-endian, in the room kept for it
+              for (int shift = 24; shift >= 0; shift -= 8)
+                d->data[d->size++] = static_cast<unsigned char>(adler >> shift);
+            }
+            out.chunk("IDAT", d->data.get(), d->size);
+            spare.push(d);
+          }));
   out.chunk("IEND", nullptr, 0);
   out.close();
 }

@@ -432,9 +432,9 @@ class BandedRaster {
   // has not. What the margins receive is thrown away.
   void draw_band(int band, BandScratch& scratch) const {
     if (!scratch.pixels) {
-      scratch.pixels = pixel_buffer(
-          std::size_t(stride_) *
-          std::size_t(std::min(size_.height, band_rows_ + 2 * kStrokeMarginRows)));
+      scratch.pixels =
+          pixel_buffer(std::size_t(stride_) *
+                       std::size_t(std::min(size_.height, band_rows_ + 2 * kStrokeMarginRows)));
     }
     scratch.band = -1;  // until drawn
     const int band_begin = band * band_rows_;
@@ -668,16 +668,14 @@ void write_raster(const Drawing& drawing, const Page& page, const fs::path& file
     // Bands side by side: from the page drawn whole once, or each drawn by its thread.
     const unsigned char* const page_rows = raster.whole() ? raster.row(0) : nullptr;
     tbb::enumerable_thread_specific<BandScratch> scratch;
-    png::write(file, header,
-               [&](int first, int rows, unsigned char* out, std::size_t stride) {
-                 for (int i = 0; i < rows; ++i) {
-                   const int y = first + i;
-                   const unsigned char* in =
-                       page_rows ? page_rows + std::ptrdiff_t(y) * raster.stride()
-                                 : raster.row(y, scratch.local());
-                   convert_row(in, out + std::size_t(i) * stride);
-                 }
-               });
+    png::write(file, header, [&](int first, int rows, unsigned char* out, std::size_t stride) {
+      for (int i = 0; i < rows; ++i) {
+        const int y = first + i;
+        const unsigned char* in = page_rows ? page_rows + std::ptrdiff_t(y) * raster.stride()
+                                            : raster.row(y, scratch.local());
+        convert_row(in, out + std::size_t(i) * stride);
+      }
+    });
     return;
   }
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "png.hpp"
 #include "stipple/renderer/writers.hpp"
 #include "test_support.hpp"
-#include "png.hpp"
 #include "writer_common.hpp"
 
 namespace stipple::renderer {
@@ -186,10 +186,9 @@ TEST(BandedRaster, TiffHasThePixelsOfThePageDrawnWhole) {
 std::string idat_stream(const std::string& png) {
   std::string stream;
   for (std::size_t at = 8; at + 12 <= png.size();) {
-    const std::size_t length = std::size_t(std::uint8_t(png[at])) << 24 |
-                               std::size_t(std::uint8_t(png[at + 1])) << 16 |
-                               std::size_t(std::uint8_t(png[at + 2])) << 8 |
-                               std::size_t(std::uint8_t(png[at + 3]));
+    const std::size_t length =
+        std::size_t(std::uint8_t(png[at])) << 24 | std::size_t(std::uint8_t(png[at + 1])) << 16 |
+        std::size_t(std::uint8_t(png[at + 2])) << 8 | std::size_t(std::uint8_t(png[at + 3]));
     if (png.compare(at + 4, 4, "IDAT") == 0) stream += png.substr(at + 8, length);
     at += 12 + length;
   }
