@@ -142,7 +142,7 @@ RenderResult render_gray(const sizing::GrayImage& gray, const sizing::RgbImage* 
     detector.min_length =
         std::min(1.0, edge_min_length_scale(style) * rmin / std::hypot(gray.width, gray.height));
     // Half the stroke's width: the stroke then lies on the dark side of the edge.
-    if (style.edges.dark_side) detector.dark_side_offset = 0.5 * stroke_width_per_rmin * rmin;
+    if (style.edges.dark_side) detector.dark_side_offset = 0.5 * stroke_width;
     edges = std::async(std::launch::async, [&gray, detector, edge_coverage, stroke_width] {
       Edges e{sizing::detect_edges(gray, detector), {}};
       if (edge_coverage && !e.strokes.empty()) {

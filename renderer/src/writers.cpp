@@ -316,9 +316,8 @@ constexpr int kStrokeMarginRows = 8;
 // The pixels of one band, as BandedRaster::row(y, scratch) draws them.
 struct BandScratch {
   PixelBuffer pixels;
-  int band = -1;                     // the band drawn into pixels, -1 for none
-  int band_begin = 0, band_end = 0;  // its rows
-  int surface_begin = 0;             // the row of pixels[0]
+  int band = -1;          // the band drawn into pixels, -1 for none
+  int surface_begin = 0;  // the row of pixels[0]
 };
 
 // A page's raster in Cairo's pixels, made a band of rows at a time, top to bottom: the paper,
@@ -369,7 +368,8 @@ class BandedRaster {
   bool whole() const { return band_rows_ >= size_.height; }
   int stride() const { return stride_; }
 
-  // Row y's pixels in Cairo's format; y = 0, 1, ... in order (each row at most once).
+  // Row y's pixels in Cairo's format (its band is drawn unless it is the one held: rows in
+  // order draw each band once).
   const unsigned char* row(int y) { return row(y, scratch_); }
   // Row y's pixels, drawing its band into `scratch` unless it holds that band already.
   const unsigned char* row(int y, BandScratch& scratch) const {
@@ -379,11 +379,9 @@ class BandedRaster {
   }
 
  private:
-  // Each dot is listed, per ink, in every sub-pixel band its extent touches.
-  static int dot_band_rows() { return kSubpixelBandRows; }
-
   void list_dots() {
-    const int rows = dot_band_rows();
+    // Each dot is listed, per ink, in every sub-pixel band its extent touches.
+    const int rows = kSubpixelBandRows;
     const int bands = (size_.height + rows - 1) / rows;
     dots_.assign(std::size_t(bands), std::vector<std::vector<std::size_t>>(groups_.inks.size()));
     for (std::size_t k = 0; k < groups_.inks.size(); ++k) {
@@ -493,8 +491,6 @@ class BandedRaster {
     check_cairo(cairo_status(cr.get()), "cannot draw");
     cairo_surface_flush(surface.get());
     scratch.band = band;
-    scratch.band_begin = band_begin;
-    scratch.band_end = band_end;
     scratch.surface_begin = surface_begin;
   }
 
