@@ -130,7 +130,7 @@ struct BlockNeighbourhood {
 class VarSifter : CellIndex {  // CellIndex: the blocks
  public:
   VarSifter(std::span<const Sample> input, const SizingField& field, const SiftOptions& options)
-      : field_(field), options_(options), domain_(field.domain()), rng_(options.seed) {
+      : field_(field), options_(options), domain_(field.domain()), pair_seed_(options.seed) {
     // A replacement turns two samples into one: the samples made so far and the live ones
     // number at most n, and the strips of a phase reserve ranges of indices of at most their
     // guard rows' live samples + 1 each (sweep_phase): no reallocation, ever.
@@ -463,7 +463,8 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       r.progress_span_ = 0.5;
       r.slot_next_ = base[j];
       r.slot_end_ = base[j] + cap[j];
-      r.rng_ = Rng::derive(options_.seed, (std::uint64_t(stats.passes) << 8) + strips[j].index);
+      r.pair_seed_ =
+          Rng::derive(options_.seed, (std::uint64_t(stats.passes) << 8) + strips[j].index).next();
       r.dropped_ = 0;
       r.deferred_list_.clear();
       strip_stats[j].passes = stats.passes;
@@ -590,20 +591,19 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     reach *= 1 + kBlockReach;
     if (check && !scan_inside(su.x, su.y, reach)) return defer(u);
     cands_.clear();
+    // A replacement checks the candidates its disk covers for redundancy: scans of (e, r_e),
+    // each inside the one of (u, far) when |u - e| + r_e <= far (its window, and every
+    // superblock in reach of it, lie within those of u's scan).
+    double far = 0;
     scan(su.x, su.y, reach, [&](const Entry& e) {
       const double dx = e.x - su.x, dy = e.y - su.y, rr = (reach + e.r) * (1 + kBlockReach);
-      if (dx * dx + dy * dy < rr * rr) cands_.push_back(e);
-    });
-    if (check) {
-      // A replacement checks the candidates its disk covers for redundancy: scans of
-      // (e, r_e), each inside the one of (u, far) when |u - e| + r_e <= far (its window, and
-      // every superblock in reach of it, lie within those of u's scan).
-      double far = 0;
-      for (const Entry& e : cands_) {
-        far = std::max(far, std::hypot(e.x - su.x, e.y - su.y) + e.r);
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < rr * rr) {
+        cands_.push_back(e);
+        if (check) far = std::max(far, std::sqrt(d2) + e.r);
       }
-      if (!scan_inside(su.x, su.y, far)) return defer(u);
-    }
+    });
+    if (check && !scan_inside(su.x, su.y, far)) return defer(u);
     for (const std::uint32_t v : partners_) {
       ++stats.pairs_tried;
       if (try_pair(u, v, st.next, &cands_)) {
@@ -905,10 +905,18 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
         scan(origin.x, origin.y, reach, take);
       }
     } while (near.overflow());
-    if (!judge_.find_corners() || judge_.corners().empty()) return false;
+    // The field's largest radius where o may lie, often well below r_max: pairs whose corners
+    // no disk of it holds (most of those the search would fail on) end early, and the search
+    // is cut to it.
+    auto bound = [this](double x0, double y0, double x1, double y1) {
+      return field_.radius_range(Box{x0, y0, x1, y1}).max;
+    };
+    if (!judge_.find_corners(bound) || judge_.corners().empty()) return false;
     judge_.corner_hull();
+    if (!judge_.all_corners_fit(bound)) return false;
     Vec o{};
-    if (!judge_.resample(rng_, options_.placement, o)) return false;
+    Rng rng = Rng::derive(pair_seed_, (std::uint64_t(p) << 32) | q);
+    if (!judge_.resample(rng, options_.placement, o)) return false;
     erase(p);
     erase(q);
     alive_[p] = alive_[q] = 0;
@@ -928,7 +936,9 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   const SizingField& field_;
   const SiftOptions& options_;
   Domain domain_;
-  Rng rng_;
+  // Each pair's search draws from a stream of its own, derived from this and the pair: so a
+  // pair judged sooner or later, or a pair rejected before its search, changes no other.
+  std::uint64_t pair_seed_;
   // Shared by the copies that sweep the strips: a copy binds these references to the same
   // state and has scratch, random numbers and counters of its own.
   std::shared_ptr<BlockState> state_ = std::make_shared<BlockState>();

@@ -55,6 +55,60 @@ inline void convex_hull(const std::vector<Vec>& points, std::vector<Vec>& hull,
   hull.swap(scratch);
 }
 
+// The squared radius of the smallest circle holding every point of `points` (Welzl's
+// incremental construction: a point outside the circle so far lies on the new one), -1 for
+// none. Exact up to rounding, which can only enlarge it by a few units in the last place: the
+// circle found holds every point, tested with the same arithmetic. For the few corners of a
+// void's hull; O(n^3) at worst, O(n) expected.
+inline double enclosing_radius2(const std::vector<Vec>& points) {
+  const std::size_t n = points.size();
+  if (n == 0) return -1;
+  Vec c = points[0];
+  double r2 = 0;
+  auto outside = [&](const Vec& a) {
+    const double dx = a.x - c.x, dy = a.y - c.y;
+    return dx * dx + dy * dy > r2;
+  };
+  // The circle with a and b as a diameter.
+  auto diameter = [&](const Vec& a, const Vec& b) {
+    c = {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+    const double dx = a.x - c.x, dy = a.y - c.y, ex = b.x - c.x, ey = b.y - c.y;
+    r2 = std::max(dx * dx + dy * dy, ex * ex + ey * ey);
+  };
+  // The circle through a, b and d (d outside the one on the diameter a b); for (nearly)
+  // collinear points, the one on the farthest pair.
+  auto through = [&](const Vec& a, const Vec& b, const Vec& d) {
+    const double bx = b.x - a.x, by = b.y - a.y, dx = d.x - a.x, dy = d.y - a.y;
+    const double det = 2 * (bx * dy - by * dx), b2 = bx * bx + by * by, d2 = dx * dx + dy * dy;
+    const double ux = (dy * b2 - by * d2) / det, uy = (bx * d2 - dx * b2) / det;
+    if (!std::isfinite(ux) || !std::isfinite(uy)) {
+      diameter(a, b);
+      if (outside(d)) diameter(a, d);
+      if (outside(b)) diameter(b, d);
+      return;
+    }
+    c = {a.x + ux, a.y + uy};
+    r2 = 0;
+    for (const Vec* v : {&a, &b, &d}) {
+      const double ex = v->x - c.x, ey = v->y - c.y;
+      r2 = std::max(r2, ex * ex + ey * ey);
+    }
+  };
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!outside(points[i])) continue;
+    c = points[i];
+    r2 = 0;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!outside(points[j])) continue;
+      diameter(points[i], points[j]);
+      for (std::size_t k = 0; k < j; ++k) {
+        if (outside(points[k])) through(points[i], points[j], points[k]);
+      }
+    }
+  }
+  return r2;
+}
+
 // Clips the convex polygon `poly` to {x : a.x * x.x + a.y * x.y <= b} (`side` and `scratch`
 // are reused storage); fewer than 3 vertices left make it empty.
 inline void clip_convex(std::vector<Vec>& poly, double ax, double ay, double b,

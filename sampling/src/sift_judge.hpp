@@ -43,6 +43,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -221,8 +222,15 @@ class PairJudge {
 
   // Every corner of the void; false as soon as two are too far apart. The centres and the
   // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
-  // void's far ends, where about 9 in 10 pairs are rejected) first, then everything else.
-  bool find_corners() {
+  // void's far ends, where about 9 in 10 pairs are rejected) first, then the other crossings
+  // with p's and q's circles and of angular neighbours, which hold the void's outline; then
+  // bound(x0, y0, x1, y1) gives a bound of r(o) over that box (global coordinates) for
+  // corners_fit, which may end the pair before the crossings of all pairs of N (the most
+  // work) are tried, and the rest.
+  struct NoBound {};
+  bool find_corners() { return find_corners(NoBound{}); }
+  template <class Bound>
+  bool find_corners(Bound&& bound) {
     for (const PairDisk* c : {&dp_, &dq_}) {
       if (in_void(c->x, c->y, kNoIndex, kNoIndex) && !add_corner(c->x, c->y)) return false;
     }
@@ -248,6 +256,9 @@ class PairJudge {
       done[1][1] = near_[above_pi].index;
       if (!add_crossings(near_[below_pi], near_[above_pi])) return false;
     }
+    if constexpr (!std::is_same_v<std::decay_t<Bound>, NoBound>) {
+      if (!corners_fit(bound, corners_.points())) return false;
+    }
     std::sort(near_.begin(), near_.end(), before);
     if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t i) {
           return add_crossings(a, b, i);
@@ -258,6 +269,9 @@ class PairJudge {
     for (std::size_t i = 0; i < n; ++i) {
       const Disk& k = near_[i];
       if (!add_crossings(dp_, k, i) || !add_crossings(dq_, k, i)) return false;
+    }
+    if constexpr (!std::is_same_v<std::decay_t<Bound>, NoBound>) {
+      if (!corners_fit(bound, corners_.points())) return false;
     }
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 2; j < n; ++j) {
@@ -272,6 +286,44 @@ class PairJudge {
   // After the corners: the hull that square_survives tests (unless the vector loops test all
   // corners instead).
   void corner_hull() { convex_hull(corners_.points(), hull_, hull_out_); }
+
+  // With every corner and their hull: corners_fit (below) over all of them.
+  template <class Bound>
+  bool all_corners_fit(Bound&& bound) {
+    return corners_fit(bound, hull_);
+  }
+
+ private:
+  // Whether one disk of r(o) can hold `points` (the corners found so far, or the hull of them
+  // all), r(o) bounded by bound(x0, y0, x1, y1) over the box where o may lie (global
+  // coordinates, within the domain): within r_max of each corner on both axes, and in D_p ∪
+  // D_q's box. Lowers r_max to that bound (every valid o lies in the box: the search and the
+  // corners to come may use it). A false proves that no replacement exists: a valid o has
+  // r(o)^2 (1 - kCoverMargin) > |c - o|^2 for every corner c, so the smallest circle holding
+  // them, whose rounding enlarges it by a few units in the last place at most, is smaller
+  // than the bound.
+  template <class Bound>
+  bool corners_fit(Bound&& bound, const std::vector<Vec>& points) {
+    if (points.empty()) return true;
+    double x0 = corners_.x1() - r_max_, x1 = corners_.x0() + r_max_;
+    double y0 = corners_.y1() - r_max_, y1 = corners_.y0() + r_max_;
+    x0 = std::max(x0, std::min(dp_.x - dp_.r, dq_.x - dq_.r)) + origin_.x;
+    x1 = std::min(x1, std::max(dp_.x + dp_.r, dq_.x + dq_.r)) + origin_.x;
+    y0 = std::max(y0, std::min(dp_.y - dp_.r, dq_.y - dq_.r)) + origin_.y;
+    y1 = std::min(y1, std::max(dp_.y + dp_.r, dq_.y + dq_.r)) + origin_.y;
+    x0 = std::max(x0, 0.0), y0 = std::max(y0, 0.0);
+    x1 = std::min(x1, domain_.width), y1 = std::min(y1, domain_.height);
+    if (!(x0 <= x1 && y0 <= y1)) return false;  // nowhere
+    const double r = bound(x0, y0, x1, y1);
+    if (r < r_max_) {
+      r_max_ = r;
+      reach_limit_ = r_max_ * r_max_ * (1 - kCoverMargin);
+      corners_.set_reach2(4 * reach_limit_);
+    }
+    return enclosing_radius2(points) < r_max_ * r_max_;
+  }
+
+ public:
 
   // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
   double judge(double ox, double oy) {
