@@ -40,6 +40,7 @@
 // rejects corners too far apart).
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -219,6 +220,32 @@ class PairJudge {
   static bool before(const Disk& a, const Disk& b) {
     return a.angle < b.angle || (a.angle == b.angle && a.index < b.index);
   }
+  // Sorts N as before() orders it, by one 64-bit key a disk (its angle's bits, which order as
+  // the angles do, for they are >= +0, then its index), the disks moved once.
+  void sort_by_angle() {
+    const std::size_t n = near_.size();
+    order_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Disk& k = near_[i];
+      DCHECK(k.angle >= 0 && !std::signbit(k.angle));
+      order_[i] = {(std::uint64_t(std::bit_cast<std::uint32_t>(k.angle)) << 32) | k.index,
+                   static_cast<std::uint32_t>(i)};
+    }
+    const auto by_key = [](const SortKey& a, const SortKey& b) { return a.key < b.key; };
+    if (n <= 32) {
+      for (std::size_t i = 1; i < n; ++i) {
+        const SortKey key = order_[i];
+        std::size_t j = i;
+        for (; j > 0 && by_key(key, order_[j - 1]); --j) order_[j] = order_[j - 1];
+        order_[j] = key;
+      }
+    } else {
+      std::sort(order_.begin(), order_.end(), by_key);
+    }
+    sorted_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) sorted_[i] = near_[order_[i].at];
+    std::copy(sorted_.begin(), sorted_.end(), near_.begin());
+  }
 
   // Every corner of the void; false as soon as two are too far apart. The centres and the
   // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
@@ -259,7 +286,7 @@ class PairJudge {
     if constexpr (!std::is_same_v<std::decay_t<Bound>, NoBound>) {
       if (!corners_fit(bound, corners_.points())) return false;
     }
-    std::sort(near_.begin(), near_.end(), before);
+    sort_by_angle();
     if (!visit_ring(near_, ring_, done, [this](const Disk& a, const Disk& b, std::size_t i) {
           return add_crossings(a, b, i);
         })) {
@@ -478,6 +505,12 @@ class PairJudge {
   double r_max_ = 0, reach_limit_ = 0;
   NearDisks<Disk> near_;
   std::vector<std::pair<double, std::uint32_t>> ring_;
+  struct SortKey {
+    std::uint64_t key;
+    std::uint32_t at;
+  };
+  std::vector<SortKey> order_;
+  std::vector<Disk> sorted_;
   std::vector<Vec> hull_, hull_out_;
   CornerSet corners_;
   std::vector<Square> squares_, children_;
