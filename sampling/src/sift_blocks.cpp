@@ -38,6 +38,7 @@ struct BlockState {
   detail::HugeVector<Sample> samples;
   std::vector<std::uint8_t> alive;
   std::vector<std::uint8_t> now, next;  // dirty in this pass, in the next one
+  std::vector<std::uint8_t> checked;    // input samples checked for redundancy (sweep)
   std::vector<std::uint32_t> deferred;  // 0, or 1 + the order of a deferred visit (this pass)
   std::vector<double> static_super;     // superblock bounds for the whole pass (strips)
   std::vector<std::vector<BlockEntry>> blocks;
@@ -228,25 +229,28 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   std::vector<Sample> run(SiftStats& stats) {
     stats = {};
     stats.points_in = samples_.size();
-    // Redundant input samples: only a sample whose centre another disk covers can be one.
-    // Which samples are covered and redundant before any drop is found side by side; a drop
-    // only uncovers centres and enlarges power cells, so the samples in index order that are
-    // still covered and redundant are dropped exactly as a loop over all of them would.
-    std::vector<std::uint8_t> maybe(samples_.size(), 0);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_.size(), 1024),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        CellScratch scratch;
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                          const auto u = static_cast<std::uint32_t>(i);
-                          maybe[i] = centre_covered(u) && redundant(u, scratch);
-                        }
-                      });
-    for (std::uint32_t i = 0; i < samples_.size(); ++i) {
-      if (maybe[i] && alive_[i] && centre_covered(i) && redundant(i, cell_)) drop(i);
-    }
     if (options_.order == PairOrder::sweep) {
+      // The sweep checks each input sample for redundancy before its first pair (visit).
+      state_->checked.assign(samples_.size(), 0);
       sweep_passes(stats);
     } else {
+      // Redundant input samples: only a sample whose centre another disk covers can be one.
+      // Which samples are covered and redundant before any drop is found side by side; a
+      // drop only uncovers centres and enlarges power cells, so the samples in index order
+      // that are still covered and redundant are dropped exactly as a loop over all of them
+      // would.
+      std::vector<std::uint8_t> maybe(samples_.size(), 0);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_.size(), 1024),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          CellScratch scratch;
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            const auto u = static_cast<std::uint32_t>(i);
+                            maybe[i] = centre_covered(u) && redundant(u, scratch);
+                          }
+                        });
+      for (std::uint32_t i = 0; i < samples_.size(); ++i) {
+        if (maybe[i] && alive_[i] && centre_covered(i) && redundant(i, cell_)) drop(i);
+      }
       sorted_passes(stats);
     }
     stats.hidden_dropped = dropped_;
@@ -547,6 +551,22 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     }
   }
 
+  // Redundant input samples (their disks covered by the others', CGAL's hidden vertices among
+  // them) are dropped before they are in any pair: each when its first visit or the visit of
+  // a sample it is a partner of checks it (only a sample whose centre another disk covers can
+  // be redundant). A new sample needs no check: its centre is outside every disk of its N,
+  // and a sample whose centre a new disk covers is checked then (try_pair).
+  bool unchecked(std::uint32_t i) const {
+    const std::vector<std::uint8_t>& checked = state_->checked;
+    return i < checked.size() && !checked[i];
+  }
+  bool drop_if_redundant(std::uint32_t i, bool centre_covered) {
+    state_->checked[i] = 1;
+    if (!centre_covered || !redundant(i, cell_)) return false;
+    drop(i);
+    return true;
+  }
+
   void defer(std::uint32_t u) {
     state_->deferred[u] = 1;
     deferred_list_.push_back(u);
@@ -568,12 +588,14 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     if (check && !scan_inside(su.x, su.y, su.r)) return defer(u);
     const std::uint32_t rank = st.deferred[u];
     partners_.clear();
-    double reach = su.r;  // N holds the disks meeting D_u too
+    double reach = su.r;   // N holds the disks meeting D_u too
+    bool covered = false;  // u's centre, by another disk
     scan(su.x, su.y, su.r, [&](const Entry& e) {
       const std::uint32_t v = e.index;
       if (v == u) return;
       const double dx = e.x - su.x, dy = e.y - su.y, rr = e.r + su.r;
       const double d2 = dx * dx + dy * dy;
+      covered |= d2 < e.r * e.r;
       if (d2 >= rr * rr) return;
       if (st.now[v]) {  // visited before u in this pass: the pair was tried then
         if (rank != 0) {
@@ -585,6 +607,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       partners_.push_back(v);
       reach = std::max(reach, std::sqrt(d2) + e.r);
     });
+    if (unchecked(u) && drop_if_redundant(u, covered)) return;
     if (partners_.empty()) return;
     // Every disk meeting D_u or D_v lies within reach + its radius of u
     // (reach >= r_u, and >= |u - v| + r_v for every partner v).
@@ -604,6 +627,21 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       }
     });
     if (check && !scan_inside(su.x, su.y, far)) return defer(u);
+    // The partners not checked yet, from the candidates (they hold every disk that can cover
+    // a partner's centre or meet its disk; the redundancy scans are inside u's).
+    for (std::size_t i = 0; i < partners_.size(); ++i) {
+      const std::uint32_t v = partners_[i];
+      if (!unchecked(v)) continue;
+      const Sample& sv = samples_[v];
+      bool covered_v = false;
+      for (const Entry& e : cands_) {
+        const double dx = e.x - sv.x, dy = e.y - sv.y;
+        covered_v |= (dx * dx + dy * dy < e.r * e.r) & (e.index != v);
+      }
+      if (!drop_if_redundant(v, covered_v)) continue;
+      partners_.erase(partners_.begin() + std::ptrdiff_t(i--));
+      std::erase_if(cands_, [v](const Entry& e) { return e.index == v; });
+    }
     for (const std::uint32_t v : partners_) {
       ++stats.pairs_tried;
       if (try_pair(u, v, st.next, &cands_)) {
@@ -778,6 +816,7 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   struct CellScratch {
     std::vector<Vec> poly, clip_out;
     std::vector<double> side;
+    std::vector<Entry> meeting;
   };
   bool redundant(std::uint32_t i, CellScratch& scratch) const {
     std::vector<Vec>& poly = scratch.poly;
@@ -787,18 +826,43 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     const double x0 = std::max(-s.x, -r), x1 = std::min(domain_.width - s.x, r);
     const double y0 = std::max(-s.y, -r), y1 = std::min(domain_.height - s.y, r);
     if (!(x0 < x1 && y0 < y1)) return false;
-    poly = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-    bool empty = false;
+    std::vector<Entry>& meeting = scratch.meeting;
+    meeting.clear();
     scan(s.x, s.y, r, [&](const Entry& e) {
-      if (empty || e.index == i) return;
+      if (e.index == i) return;
       const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
-      if (d2 >= (r + e.r) * (r + e.r)) return;
+      if (d2 < (r + e.r) * (r + e.r)) meeting.push_back(e);
+    });
+    // A point of D_i ∩ domain that no other disk covers lies in i's cell (there pow_i < 0 <=
+    // pow_j): then i is not redundant, without the clipping. Most samples with a covered
+    // centre have such a point at 0.9 r_i in one of 8 directions.
+    constexpr double kAxis = 0.9, kDiagonal = 0.9 * 0.70710678118654752;
+    static constexpr double kProbes[8][2] = {{kAxis, 0},
+                                             {-kAxis, 0},
+                                             {0, kAxis},
+                                             {0, -kAxis},
+                                             {kDiagonal, kDiagonal},
+                                             {-kDiagonal, kDiagonal},
+                                             {kDiagonal, -kDiagonal},
+                                             {-kDiagonal, -kDiagonal}};
+    for (const auto& probe : kProbes) {
+      const double px = probe[0] * r, py = probe[1] * r;          // relative to x_i
+      if (!(px > x0 && px < x1 && py > y0 && py < y1)) continue;  // in the domain
+      bool covered = false;
+      for (const Entry& e : meeting) {
+        const double dx = s.x + px - e.x, dy = s.y + py - e.y;
+        covered |= dx * dx + dy * dy < e.r * e.r;
+      }
+      if (!covered) return false;
+    }
+    poly = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    for (const Entry& e : meeting) {
+      const double dx = e.x - s.x, dy = e.y - s.y, d2 = dx * dx + dy * dy;
       // pow_i(y) <= pow_j(y), y relative to x_i: 2 d.y <= |d|^2 - r_j^2 + r_i^2.
       clip_convex(poly, 2 * dx, 2 * dy, d2 - e.r * e.r + r * r + slack, scratch.side,
                   scratch.clip_out);
-      empty = poly.empty();
-    });
-    if (empty) return true;
+      if (poly.empty()) return true;
+    }
     // Distance from x_i (the origin) to the convex polygon.
     const std::size_t m = poly.size();
     bool inside = true;

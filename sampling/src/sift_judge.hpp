@@ -351,7 +351,6 @@ class PairJudge {
   }
 
  public:
-
   // Candidate o (global coordinates); the slack (> 0) when valid, else a value <= 0.
   double judge(double ox, double oy) {
     if (!domain_.contains(ox, oy)) return 0;

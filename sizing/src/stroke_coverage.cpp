@@ -12,8 +12,8 @@ namespace {
 // The strokes' sub-pixels, a bit each, Bits per pixel (at least k * k bits), then each pixel's
 // share of them.
 template <class Bits>
-std::vector<float> covered_share(const std::vector<Polyline>& strokes, double width,
-                                 int map_width, int map_height, int k) {
+std::vector<float> covered_share(const std::vector<Polyline>& strokes, double width, int map_width,
+                                 int map_height, int k) {
   // Each sub-pixel's centre is inside the stroke when it lies within width / 2 of a segment
   // (round joins and caps, as Cairo strokes them). A sampled test, not a rasterizer's
   // thick line: those come out up to a sub-pixel wider, which for hairlines is most of them.
