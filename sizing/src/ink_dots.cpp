@@ -3,6 +3,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -94,9 +98,33 @@ std::vector<InkDot> ink_dots(std::span<const Sample> samples, const DarknessMap&
           const int i1 = std::min(sub_width - 1, int(std::floor((p.x + half) * s - 0.5)));
           float* pw = &power[std::size_t(j - row0) * sub_width];
           std::int32_t* ow = &owner[std::size_t(j - row0) * sub_width];
-          for (int i = i0; i <= i1; ++i) {
+          const double dy2 = dy * dy;
+          int i = i0;
+#if defined(__SSE2__)
+          // Four sub-samples at a time, with the scalar loop's operations (two doubles a
+          // vector, rounded to float as float() does): the same bits.
+          const __m128d step2 = _mm_set1_pd(step), x2 = _mm_set1_pd(p.x);
+          const __m128d dy2v = _mm_set1_pd(dy2), r2v = _mm_set1_pd(r2);
+          const __m128i kv = _mm_set1_epi32(std::int32_t(k));
+          for (; i + 3 <= i1; i += 4) {
+            const __m128d c0 = _mm_set_pd(i + 1.5, i + 0.5), c1 = _mm_set_pd(i + 3.5, i + 2.5);
+            const __m128d d0 = _mm_sub_pd(_mm_mul_pd(c0, step2), x2);
+            const __m128d d1 = _mm_sub_pd(_mm_mul_pd(c1, step2), x2);
+            const __m128d v0 = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(d0, d0), dy2v), r2v);
+            const __m128d v1 = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(d1, d1), dy2v), r2v);
+            const __m128 value = _mm_movelh_ps(_mm_cvtpd_ps(v0), _mm_cvtpd_ps(v1));
+            const __m128 old = _mm_loadu_ps(pw + i);
+            const __m128 less = _mm_cmplt_ps(value, old);
+            _mm_storeu_ps(pw + i, _mm_or_ps(_mm_and_ps(less, value), _mm_andnot_ps(less, old)));
+            const __m128i mask = _mm_castps_si128(less);
+            const __m128i was = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ow + i));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(ow + i),
+                             _mm_or_si128(_mm_and_si128(mask, kv), _mm_andnot_si128(mask, was)));
+          }
+#endif
+          for (; i <= i1; ++i) {
             const double dx = (i + 0.5) * step - p.x;
-            const float value = float(dx * dx + dy * dy - r2);
+            const float value = float(dx * dx + dy2 - r2);
             // Strictly less: of equal powers the first sample keeps the sub-sample.
             if (value < pw[i]) {
               pw[i] = value;
