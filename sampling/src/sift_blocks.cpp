@@ -3,14 +3,17 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -473,11 +476,27 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
       r.deferred_list_.clear();
       strip_stats[j].passes = stats.passes;
     }
+    // The strips from a queue, the costliest first as the last pass measured them (the first
+    // pass in strip order): a thread takes the next when it is done, so that a phase ends
+    // about when its work would, shared evenly. Which thread sweeps a strip changes nothing.
+    std::vector<double>& cost = strip_cost_[phase_of(second)];
+    cost.resize(k, 0);
+    std::vector<std::size_t> queue(k);
+    std::iota(queue.begin(), queue.end(), std::size_t(0));
+    std::stable_sort(queue.begin(), queue.end(),
+                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+    std::atomic<std::size_t> next{0};
+    const std::size_t workers =
+        std::min<std::size_t>(k, std::size_t(tbb::this_task_arena::max_concurrency()));
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, k, 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t j = range.begin(); j != range.end(); ++j) {
+        std::size_t(0), workers,
+        [&](std::size_t) {
+          for (std::size_t t; (t = next++) < k;) {
+            const std::size_t j = queue[t];
+            const auto start = std::chrono::steady_clock::now();
             copies[j].sweep_rows(strip_stats[j]);
+            cost[j] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                          .count();
           }
         },
         tbb::simple_partitioner());
@@ -1034,6 +1053,9 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
   // At most kMaxStrips strips of at least kMinStripSamples samples and kMinStripRadii
   // largest radii each (choose_seams).
   static constexpr std::size_t kMaxStrips = 8;
+  // The seconds each strip of each phase took in the last pass (sweep_phase's schedule).
+  std::vector<double> strip_cost_[2];
+  static std::size_t phase_of(bool second) { return second ? 1 : 0; }
   static constexpr std::size_t kMinStripSamples = 2048;
   static constexpr double kMinStripRadii = 6;
   std::vector<std::uint32_t> visit_, partners_;
