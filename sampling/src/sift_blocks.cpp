@@ -495,8 +495,8 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
             const std::size_t j = queue[t];
             const auto start = std::chrono::steady_clock::now();
             copies[j].sweep_rows(strip_stats[j]);
-            cost[j] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                          .count();
+            cost[j] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           }
         },
         tbb::simple_partitioner());
@@ -803,17 +803,33 @@ class VarSifter : CellIndex {  // CellIndex: the blocks
     const std::size_t cx0 = column_of(x - far), cx1 = column_of(x + far);
     const std::size_t cy0 = row_of(y - far), cy1 = row_of(y + far);
     if (guarded_ && (beyond || cy0 < lo_ || cy1 >= hi_)) outside();
+    // A block is skipped when it lies beyond reach + its largest radius (with the margins:
+    // only pruning, a little more or less of it changes no visit's outcome). Its distance
+    // from (x, y) on each axis, per column from a table.
+    constexpr std::size_t kColumns = 64;
+    double column_dx2[kColumns];
+    const std::size_t span = cx1 - cx0 + 1;
+    const bool tabled = span <= kColumns;
+    auto dx2_of = [&](std::size_t cx) {
+      const double bx0 = double(cx) * block_, bx1 = bx0 + block_;
+      const double dx = std::max({0.0, bx0 - x, x - bx1});
+      return dx * dx;
+    };
+    if (tabled) {
+      for (std::size_t c = 0; c < span; ++c) column_dx2[c] = dx2_of(cx0 + c);
+    }
+    const double grow = 1 + kBlockReach, base = reach * grow + kBlockSlack * block_;
     for (std::size_t cy = cy0; cy <= cy1; ++cy) {
       const double by0 = double(cy) * block_, by1 = by0 + block_;
-      const double dy = std::max({0.0, by0 - y, y - by1});
+      const double dy = std::max({0.0, by0 - y, y - by1}), dy2 = dy * dy;
+      const std::vector<Entry>* row = blocks_.data() + cy * columns_;
+      const double* row_r = block_r_.data() + cy * columns_;
       for (std::size_t cx = cx0; cx <= cx1; ++cx) {
-        const std::size_t b = cy * columns_ + cx;
-        if (blocks_[b].empty()) continue;
-        const double bx0 = double(cx) * block_, bx1 = bx0 + block_;
-        const double dx = std::max({0.0, bx0 - x, x - bx1});
-        const double limit = (reach + block_r_[b]) * (1 + kBlockReach) + kBlockSlack * block_;
-        if (dx * dx + dy * dy >= limit * limit) continue;
-        for (const Entry& e : blocks_[b]) visit(e);
+        const std::vector<Entry>& list = row[cx];
+        if (list.empty()) continue;
+        const double limit = base + row_r[cx] * grow;
+        if ((tabled ? column_dx2[cx - cx0] : dx2_of(cx)) + dy2 >= limit * limit) continue;
+        for (const Entry& e : list) visit(e);
       }
     }
   }
