@@ -65,8 +65,9 @@ void store_relaxed(double& x, double v) {
 // Samples live in per-block lists (block side at least 2 r_min), each block with the largest
 // radius in it, so that a scan visits only the blocks whose disks can reach the query.
 // Redundant samples, whose own disk misses their power cell (their disk is covered by the
-// others': this includes CGAL's hidden vertices), are dropped at the start and whenever a new
-// disk covers a centre.
+// others': this includes CGAL's hidden vertices), are dropped before they are in any pair (at
+// the start, or in the sweep when first visited or partnered) and whenever a new disk covers
+// a centre.
 
 // The blocks' neighbourhood for the shared judge (sift_judge.hpp): a radius per disk, the
 // field's radius at o, and its bounds over a square, from the blocks' bounds first.
