@@ -29,11 +29,25 @@ std::vector<float> covered_share(const std::vector<Polyline>& strokes, double wi
       const int i1 = std::min(cols - 1, int(std::ceil((std::max(a.x, b.x) + half) * k)));
       const int j0 = std::max(0, int(std::floor((std::min(a.y, b.y) - half) * k)));
       const int j1 = std::min(rows - 1, int(std::ceil((std::max(a.y, b.y) + half) * k)));
+      // A slanted segment's sub-pixels lie, on each row, within half of its line: the row's
+      // stretch of that strip (a sub-pixel wider each side), where the exact test runs.
+      const double length = std::sqrt(length2);
+      const bool slanted = std::abs(dy) > 1e-6 * length;
       for (int j = j0; j <= j1; ++j) {
         Bits* row = mask.data() + std::size_t(j / k) * map_width;
         const int bit_row = (j % k) * k;
         const double py = (j + 0.5) * step;
-        for (int i = i0; i <= i1; ++i) {
+        int from = i0, to = i1;
+        if (slanted) {
+          const double across = (py - a.y) * dx, reach = half * length;
+          const double xa = a.x + (across - reach) / dy, xb = a.x + (across + reach) / dy;
+          // In doubles until clamped: a nearly level segment's stretch is far wider than int.
+          const double lo = std::floor(std::min(xa, xb) * k - 0.5) - 1;
+          const double hi = std::ceil(std::max(xa, xb) * k - 0.5) + 1;
+          from = int(std::max(double(i0), lo));
+          to = int(std::min(double(i1), hi));
+        }
+        for (int i = from; i <= to; ++i) {
           const double px = (i + 0.5) * step;
           double t = length2 > 0 ? ((px - a.x) * dx + (py - a.y) * dy) / length2 : 0.0;
           t = std::clamp(t, 0.0, 1.0);
