@@ -250,10 +250,10 @@ class PairJudge {
   // Every corner of the void; false as soon as two are too far apart. The centres and the
   // crossings of angular neighbours around the midpoint nearest the axis through p and q (the
   // void's far ends, where about 9 in 10 pairs are rejected) first, then the other crossings
-  // with p's and q's circles and of angular neighbours, which hold the void's outline; then
-  // bound(x0, y0, x1, y1) gives a bound of r(o) over that box (global coordinates) for
-  // corners_fit, which may end the pair before the crossings of all pairs of N (the most
-  // work) are tried, and the rest.
+  // of angular neighbours and with p's and q's circles, which hold the void's outline, then
+  // those of all other pairs of N (the most work) and the border's. Given `bound` (of r(o)
+  // over a box, global coordinates), corners_fit tests the corners found so far after the far
+  // ends and after the outline, and may end the pair there.
   struct NoBound {};
   bool find_corners() { return find_corners(NoBound{}); }
   template <class Bound>
